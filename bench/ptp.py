@@ -4,7 +4,8 @@
 v = 2, a = 5, j = 50 rad/s… per joint). Prints our batch time per problem, Ruckig's
 per-call ``calculate`` time, their ratio and the largest duration difference; then random
 start states (v0, a0) to rest, and start states to target states (v1, a1) (durations
-against Ruckig's, refusals); then the cost per 7-DOF sample of ``sample()`` at 1 kHz beside Ruckig's ``at_time``.
+against Ruckig's, refusals; our batch on all cores and on one, Ruckig on one — it has no
+batch API); then the cost per 7-DOF sample of ``sample()`` at 1 kHz beside Ruckig's ``at_time``.
 
 Run: ``make bench`` or ``.venv/bin/python bench/ptp.py [--problems N]``.
 """
@@ -16,6 +17,7 @@ import time
 from collections.abc import Callable
 from types import ModuleType
 
+import numba
 import numpy as np
 
 from motionstack import JointLimits
@@ -119,12 +121,18 @@ def main() -> None:
             ok = np.ones(p, dtype=bool)
         args = (q0[ok], q1[ok])
         kw = dict(limits=lim, law="double_s", v0=v0[ok], a0=a0[ok], v1=v1[ok], a1=a1[ok])
+        threads = numba.get_num_threads()
+        numba.set_num_threads(1)
+        ours_1 = best_of(lambda: point_to_point_durations(*args, **kw), repeat=5)  # noqa: B023
+        numba.set_num_threads(threads)
         ours_vt = best_of(lambda: point_to_point_durations(*args, **kw), repeat=5)  # noqa: B023
         ours_v = point_to_point_durations(*args, **kw)
-        print(f"motionstack batch : {ours_vt / ok.sum() * 1e6:8.3f} us/problem ({ok.sum()} problems Ruckig solves)")
+        print(f"motionstack batch : {ours_vt / ok.sum() * 1e6:8.3f} us/problem on {threads} threads, "
+              f"{ours_1 / ok.sum() * 1e6:.3f} on 1 ({ok.sum()} problems Ruckig solves)")
         if ruckig is not None:
-            print(f"ruckig calculate  : {rk_vt / p * 1e6:8.3f} us/problem")
-            print(f"speed-up          : {rk_vt / p / (ours_vt / ok.sum()):8.2f} x   (goal >= 3 x)")
+            print(f"ruckig calculate  : {rk_vt / p * 1e6:8.3f} us/problem (one thread; no batch API)")
+            print(f"speed-up          : {rk_vt / p / (ours_vt / ok.sum()):8.2f} x   (goal >= 3 x); "
+                  f"{rk_vt / p / (ours_1 / ok.sum()):.2f} x on one thread")
             print(f"max |dT|          : {np.max(np.abs(ours_v - ref_v[ok])):.3e} s (goal <= 1e-9 s), "
                   f"refused: {int(np.sum(~np.isfinite(ours_v)))}")
 

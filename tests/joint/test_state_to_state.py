@@ -127,6 +127,21 @@ def test_compiled_kernel_matches_its_python_reference():
     assert np.isfinite(compiled).sum() >= p // 2
 
 
+def test_parallel_batch_equals_serial_batch():
+    """Large batches run on all cores (chunks with their own scratch): the same durations."""
+    from motionstack.timing import state_sync
+
+    rng = np.random.default_rng(11)
+    p, dof = 3000, 4  # > one chunk per thread
+    args = [rng.uniform(-3, 3, (p, dof)), rng.uniform(-2.5, 2.5, (p, dof)), rng.uniform(-6, 6, (p, dof)),
+            rng.uniform(-2, 2, (p, dof)), rng.uniform(-5, 5, (p, dof))]
+    lims = [np.full(dof, V), np.full(dof, -V), np.full(dof, A), np.full(dof, -A), np.full(dof, J)]
+    serial = state_sync.batch_durations(*args, *lims)
+    parallel = state_sync.batch_durations_parallel(*args, *lims)
+    np.testing.assert_array_equal(parallel, serial)
+    assert 0.3 * p < np.isfinite(serial).sum() < p  # both reachable and unreachable targets occur
+
+
 def test_unreachable_target_state_names_the_joint():
     lim = JointLimits(velocity=[2.0, 2.0], acceleration=[5.0, 5.0], jerk=[50.0, 50.0])
     # at v1 = v_max with a1 < 0 the velocity was above the limit just before: no profile

@@ -20,11 +20,15 @@ from ..timing.axis_motion import LAW_NAMES, PROFILE_LAWS, TINY_MOTION, LawChoice
 from ..timing.laws import LAWS
 from ..timing.profile_synchronization import common_duration, profile_limits
 from ..timing.rest_to_rest import rest_to_rest_duration
-from ..timing.state_sync import batch_blocks, batch_durations
+from ..timing.state_sync import batch_blocks, batch_durations, batch_durations_parallel
 from ..timing.time_optimal_profile import duration_table, peak_nodes, peak_roots, solve_time_optimal
 from ..validation import FloatArray, as_float_array, check_choice
 
 __all__ = ["point_to_point_durations"]
+
+#: Batches of at least this many state-to-state problems run on all cores (below it, waking
+#: the threads costs more than it saves).
+_PARALLEL_FROM = 1024
 
 
 def point_to_point_durations(
@@ -156,7 +160,8 @@ def _state_to_state_durations(h: FloatArray, v0: ArrayLike | None, a0: ArrayLike
             raise LimitViolation(f"problem {i + 1}: `{name}` of joint {k + 1} = {float(arr[i, k])!r} exceeds its "
                                  f"limit {float(lim[k])!r} — hint: a target state must lie within the limits")
     lims = [np.ascontiguousarray(x, dtype=np.float64) for x in (v, -v, a, -a, j)]
-    out = batch_durations(np.ascontiguousarray(h), v0a, a0a, v1a, a1a, *lims)
+    kernel = batch_durations_parallel if h.shape[0] >= _PARALLEL_FROM else batch_durations
+    out = kernel(np.ascontiguousarray(h), v0a, a0a, v1a, a1a, *lims)
     bad = np.flatnonzero(~np.isfinite(out))
     if bad.size:
         i = int(bad[0])

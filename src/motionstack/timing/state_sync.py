@@ -7,17 +7,18 @@ minimum, that no axis has blocked — one of the axes' minima or the upper end o
 blocked interval (Berscheid & Kröger 2021, §IV; the same rule as Ruckig's).
 
 :func:`batch_blocks` and :func:`batch_durations` loop over problems and axes in compiled
-code: no Python loop per problem. ``.py_func`` of each is the readable reference.
+code: no Python loop per problem (:func:`batch_durations_parallel` splits large batches over
+the cores). ``.py_func`` of each is the readable reference.
 """
 
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 from .state_profiles import MAX_PROFILES, WORK_SIZE, axis_block, axis_profiles
 
-__all__ = ["axis_solution", "batch_blocks", "batch_durations", "sync_duration"]
+__all__ = ["axis_solution", "batch_blocks", "batch_durations", "batch_durations_parallel", "sync_duration"]
 
 
 @njit(cache=True, error_model="numpy")
@@ -88,6 +89,21 @@ def batch_blocks(h: np.ndarray, v0: np.ndarray, a0: np.ndarray, vf: np.ndarray, 
 
 
 @njit(cache=True, error_model="numpy")
+def _problem_duration(i: int, h: np.ndarray, v0: np.ndarray, a0: np.ndarray, vf: np.ndarray, af: np.ndarray,
+                      v_max: np.ndarray, v_min: np.ndarray, a_max: np.ndarray, a_min: np.ndarray, j: np.ndarray,
+                      blocks: np.ndarray, brake_out: np.ndarray, out_t: np.ndarray, out_j: np.ndarray,
+                      out_dir: np.ndarray, ws: np.ndarray) -> float:
+    """Synchronised duration of problem ``i`` (``inf`` where an axis has no valid profile)."""
+    bad = False
+    for k in range(h.shape[1]):
+        best = _axis_block(h[i, k], v0[i, k], a0[i, k], vf[i, k], af[i, k], v_max[k], v_min[k], a_max[k],
+                           a_min[k], j[k], brake_out, out_t, out_j, out_dir, blocks[k], ws)
+        if best == -1:
+            bad = True
+    return np.inf if bad else sync_duration(blocks, 0.0)
+
+
+@njit(cache=True, error_model="numpy")
 def batch_durations(h: np.ndarray, v0: np.ndarray, a0: np.ndarray, vf: np.ndarray, af: np.ndarray,
                     v_max: np.ndarray, v_min: np.ndarray, a_max: np.ndarray, a_min: np.ndarray,
                     j: np.ndarray) -> np.ndarray:
@@ -101,13 +117,33 @@ def batch_durations(h: np.ndarray, v0: np.ndarray, a0: np.ndarray, vf: np.ndarra
     out_dir = np.empty(MAX_PROFILES)
     ws = np.empty(WORK_SIZE)
     for i in range(p):
-        bad = False
-        for k in range(dof):
-            best = _axis_block(h[i, k], v0[i, k], a0[i, k], vf[i, k], af[i, k], v_max[k], v_min[k], a_max[k],
-                               a_min[k], j[k], brake_out, out_t, out_j, out_dir, blocks[k], ws)
-            if best == -1:
-                bad = True
-        out[i] = np.inf if bad else sync_duration(blocks, 0.0)
+        out[i] = _problem_duration(i, h, v0, a0, vf, af, v_max, v_min, a_max, a_min, j, blocks, brake_out, out_t,
+                                   out_j, out_dir, ws)
+    return out
+
+
+#: Problems per parallel chunk: each chunk owns its scratch arrays.
+_CHUNK = 256
+
+
+@njit(cache=True, parallel=True, error_model="numpy")
+def batch_durations_parallel(h: np.ndarray, v0: np.ndarray, a0: np.ndarray, vf: np.ndarray, af: np.ndarray,
+                             v_max: np.ndarray, v_min: np.ndarray, a_max: np.ndarray, a_min: np.ndarray,
+                             j: np.ndarray) -> np.ndarray:
+    """:func:`batch_durations` over all cores (chunks of problems in parallel; same results)."""
+    p, dof = h.shape
+    out = np.empty(p)
+    chunks = (p + _CHUNK - 1) // _CHUNK
+    for c in prange(chunks):
+        blocks = np.empty((dof, 5))
+        brake_out = np.empty(3)
+        out_t = np.empty((MAX_PROFILES, 7))
+        out_j = np.empty((MAX_PROFILES, 7))
+        out_dir = np.empty(MAX_PROFILES)
+        ws = np.empty(WORK_SIZE)
+        for i in range(c * _CHUNK, min(p, (c + 1) * _CHUNK)):
+            out[i] = _problem_duration(i, h, v0, a0, vf, af, v_max, v_min, a_max, a_min, j, blocks, brake_out,
+                                       out_t, out_j, out_dir, ws)
     return out
 
 
