@@ -34,7 +34,9 @@ def sync_duration(blocks: np.ndarray, t_start: float) -> float:
     for k in range(dof):
         if blocks[k, 0] > t_lo:
             t_lo = blocks[k, 0]
-    cand = np.empty(3 * dof + 1)  # once per problem
+    if not _blocked(blocks, t_lo):  # the common case: no allocation
+        return t_lo
+    cand = np.empty(3 * dof + 1)
     m = 0
     cand[m] = t_lo
     m += 1
@@ -45,15 +47,18 @@ def sync_duration(blocks: np.ndarray, t_start: float) -> float:
                 m += 1
     cand = np.sort(cand[:m])
     for i in range(m):
-        t = cand[i]
-        ok = True
-        for k in range(dof):
-            if (blocks[k, 1] < t < blocks[k, 2]) or (blocks[k, 3] < t < blocks[k, 4]):
-                ok = False
-                break
-        if ok:
-            return t
+        if not _blocked(blocks, cand[i]):
+            return cand[i]
     return np.inf
+
+
+@njit(cache=True, error_model="numpy")
+def _blocked(blocks: np.ndarray, t: float) -> bool:
+    """Whether some axis cannot last exactly ``t``."""
+    for k in range(blocks.shape[0]):
+        if (blocks[k, 1] < t < blocks[k, 2]) or (blocks[k, 3] < t < blocks[k, 4]):
+            return True
+    return False
 
 
 @njit(cache=True, error_model="numpy")
@@ -96,9 +101,16 @@ def _problem_duration(i: int, h: np.ndarray, v0: np.ndarray, a0: np.ndarray, vf:
     """Synchronised duration of problem ``i`` (``inf`` where an axis has no valid profile)."""
     bad = False
     for k in range(h.shape[1]):
-        best = _axis_block(h[i, k], v0[i, k], a0[i, k], vf[i, k], af[i, k], v_max[k], v_min[k], a_max[k],
-                           a_min[k], j[k], brake_out, out_t, out_j, out_dir, blocks[k], ws)
-        if best == -1:
+        # _axis_block spelled out: through the wrapper the loop runs ~25 % slower
+        pd, s0, s1, e0, e1 = h[i, k], v0[i, k], a0[i, k], vf[i, k], af[i, k]
+        if pd == 0.0 and s0 == 0.0 and s1 == 0.0 and e0 == 0.0 and e1 == 0.0:
+            blocks[k, 0] = 0.0
+            for q in range(1, 5):
+                blocks[k, q] = np.nan  # stays put: any duration
+            continue
+        n = axis_profiles(pd, s0, s1, e0, e1, v_max[k], v_min[k], a_max[k], a_min[k], j[k], brake_out, out_t,
+                          out_j, out_dir, ws)
+        if axis_block(out_t, out_dir, n, brake_out[0] + brake_out[2], blocks[k], ws) == -1:
             bad = True
     return np.inf if bad else sync_duration(blocks, 0.0)
 
