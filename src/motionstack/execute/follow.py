@@ -314,7 +314,8 @@ def follow(
         micro_res = micro_interpolate(t, q, period=micro, qd0=qd_ends[0], qd1=qd_ends[1])
         spline, samples = micro_res.trajectory, micro_res.samples
         # exact peaks of the spline's pieces, as ratios to the limits and the stretch they need
-        ratios = {c.quantity: float(np.max(c.ratio_of_peaks(extrema(spline, c.order).peak))) for c in kinematic}
+        ratios = {c.quantity: float(np.max(c.ratio_of_extrema(e.low, e.high)))  # signed bounds: per side
+                  for c in kinematic for e in (extrema(spline, c.order),)}
         k = max((c.scale_for_ratio(ratios[c.quantity]) for c in kinematic), default=1.0)
         if k <= 1.0 + 1e-9:
             break

@@ -84,13 +84,17 @@ class Violation:
     time : float or None
         The first time the limit is exceeded, s (``None`` when only the peak is known).
     value : float
-        The largest value reached (absolute, SI units).
+        The largest value reached (SI units): absolute against a symmetric bound, signed
+        for positions and against a signed bound (``side`` given).
     limit : float
-        The limit it exceeds (SI units).
+        The limit it exceeds (SI units; signed with ``side``).
     unit : str
         SI unit of ``value`` and ``limit`` (empty when unknown).
     peak_time : float
         When ``value`` is reached, s.
+    side : {'max', 'min'} or None
+        Which signed bound was exceeded (asymmetric velocity/acceleration bounds);
+        ``None`` for a symmetric bound.
     """
 
     quantity: str
@@ -100,6 +104,7 @@ class Violation:
     limit: float
     unit: str = ""
     peak_time: float | None = None
+    side: str | None = None
 
     def describe(self) -> str:
         """One line: ``"joint 2 velocity 1.5 rad/s exceeds its limit 1 rad/s at t = 0.1 s"``."""
@@ -109,6 +114,10 @@ class Violation:
         if self.quantity == "position":
             side = "above its maximum" if self.value > self.limit else "below its minimum"
             return f"{who} {self.value:.6g}{u} is {side} {self.limit:.6g}{u}{when}"
+        if self.side == "max":
+            return f"{who} {self.value:.6g}{u} exceeds its maximum {self.limit:.6g}{u}{when}"
+        if self.side == "min":
+            return f"{who} {self.value:.6g}{u} is below its minimum {self.limit:.6g}{u}{when}"
         return f"{who} {self.value:.6g}{u} exceeds its limit {self.limit:.6g}{u}{when}"
 
 

@@ -13,7 +13,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..errors import InvalidInput
-from ..validation import FloatArray, as_positive_vector
+from ..validation import FloatArray, as_float_array, as_positive_vector
 from .constraint import (
     JOINT_QUANTITIES,
     LIMIT_RTOL,
@@ -24,7 +24,7 @@ from .constraint import (
     Violation,
     path_field,
 )
-from .joint_limits import JointLimits
+from .joint_limits import SIGNED_QUANTITIES, JointLimits
 
 __all__ = ["JointDerivativeConstraint", "JointPositionConstraint", "JointTorqueConstraint", "joint_constraints",
            "uniform_torque_scale"]
@@ -40,55 +40,107 @@ def _derivative_unit(order: int, units: Sequence[str] | None, j: int) -> str:
 
 
 class JointDerivativeConstraint(Constraint):
-    """``|q⁽ᵏ⁾ᵢ| ≤ limitᵢ`` for k = 1 (velocity), 2 (acceleration) or 3 (jerk).
+    """``lowerᵢ ≤ q⁽ᵏ⁾ᵢ ≤ limitᵢ`` for k = 1 (velocity), 2 (acceleration) or 3 (jerk).
+
+    Symmetric (``lower = −limit``, the default) or signed: an asymmetric velocity or
+    acceleration bound (:class:`JointLimits` ``velocity_min``/``velocity_max``). A
+    positive value is measured against ``limit``, a negative one against ``lower``; a
+    violation of a signed bound names the side (``exceeds its maximum`` / ``is below its
+    minimum``).
 
     Parameters
     ----------
     quantity : {'velocity', 'acceleration', 'jerk'}
     limit : array_like, shape (dof,)
-        Positive limits in rad/s, rad/s², rad/s³ (m-based for prismatic joints).
+        Positive (upper) limits in rad/s, rad/s², rad/s³ (m-based for prismatic joints).
+    lower : array_like, shape (dof,), optional
+        Negative lower limits, same units; default ``−limit``.
     units : sequence of {'rad', 'm'}, optional
         Each joint's position unit, used in messages.
     """
 
-    def __init__(self, quantity: str, limit: ArrayLike, *, units: Sequence[str] | None = None) -> None:
+    def __init__(self, quantity: str, limit: ArrayLike, *, lower: ArrayLike | None = None,
+                 units: Sequence[str] | None = None) -> None:
         if quantity not in _ORDER:
             raise InvalidInput(f"`quantity` must be one of {', '.join(map(repr, _ORDER))}, got {quantity!r}")
         self.quantity = quantity
         self.order = _ORDER[quantity]
         self.limit = as_positive_vector(quantity, limit)
+        if lower is None:
+            self.lower = -self.limit
+        else:
+            magnitude = as_positive_vector(f"-{quantity}_min", -as_float_array(f"{quantity}_min", lower),
+                                           size=self.limit.shape[0])
+            self.lower = -magnitude
+        self.signed = bool(np.any(self.lower != -self.limit))
         self.units = None if units is None else tuple(units)
 
     def __repr__(self) -> str:
-        return f"JointDerivativeConstraint({self.quantity!r}, limit={np.array2string(self.limit, separator=', ')})"
+        text = f"JointDerivativeConstraint({self.quantity!r}, limit={np.array2string(self.limit, separator=', ')}"
+        if self.signed:
+            text += f", lower={np.array2string(self.lower, separator=', ')}"
+        return text + ")"
 
     def limit_of(self, component: int) -> float:
         return float(self.limit[component])
 
     def ratio_of_peaks(self, peaks: FloatArray) -> FloatArray:
-        """Ratios of exact per-joint peaks ``|q⁽ᵏ⁾|`` (shape (dof,)) to the limit."""
-        return np.asarray(peaks, dtype=float) / self.limit
+        """Ratios of exact per-joint peaks ``|q⁽ᵏ⁾|`` (shape (dof,)) to the limit.
+
+        Against a signed bound the sign of a peak is unknown here: the smaller magnitude
+        ``min(limit, −lower)`` is used (conservative); :meth:`ratio_of_extrema` is exact.
+        """
+        return np.asarray(peaks, dtype=float) / np.minimum(self.limit, -self.lower)
+
+    def ratio_of_extrema(self, low: ArrayLike, high: ArrayLike) -> FloatArray:
+        """Ratios of exact per-joint extrema (signed lowest and highest ``q⁽ᵏ⁾``, shape (dof,)
+        each) to the bound on their side: ``max(high/limit, low/lower)``, clipped at 0."""
+        low, high = np.asarray(low, dtype=float), np.asarray(high, dtype=float)
+        return np.maximum(np.maximum(high, 0.0) / self.limit, np.minimum(low, 0.0) / self.lower)
 
     def scale_for_ratio(self, ratio: float) -> float:
         return max(1.0, float(ratio) ** (1.0 / self.order))
 
     def violation_of_peaks(self, peaks: ArrayLike, times: ArrayLike | None = None, *,
                            rtol: float = LIMIT_RTOL) -> Violation | None:
-        """The worst joint whose exact peak ``|q⁽ᵏ⁾|`` (shape (dof,), at ``times``) exceeds its limit."""
+        """The worst joint whose exact peak ``|q⁽ᵏ⁾|`` (shape (dof,), at ``times``) exceeds its limit.
+
+        Against a signed bound prefer :meth:`violation_of_extrema` (this one compares with
+        the smaller magnitude, conservative).
+        """
         peaks = np.asarray(peaks, dtype=float)
         ratio = self.ratio_of_peaks(peaks)
         if not np.any(ratio > 1.0 + rtol):
             return None
         j = int(np.argmax(ratio))
         t = None if times is None else float(np.asarray(times)[j])
-        return self.describe_violation(j, t, t, float(peaks[j]))  # type: ignore[arg-type]
+        bound = float(min(self.limit[j], -self.lower[j]))
+        return Violation(self.quantity, j + 1, t, float(peaks[j]), bound, _derivative_unit(self.order, self.units, j),
+                         t)
+
+    def violation_of_extrema(self, low: ArrayLike, high: ArrayLike, t_low: ArrayLike | None = None,
+                             t_high: ArrayLike | None = None, *, rtol: float = LIMIT_RTOL) -> Violation | None:
+        """The worst joint whose exact extrema (signed ``low``/``high`` of ``q⁽ᵏ⁾``, shape (dof,),
+        attained at ``t_low``/``t_high``, s) leave ``[lower, limit]``; a signed bound names the side."""
+        low, high = np.asarray(low, dtype=float), np.asarray(high, dtype=float)
+        above = np.maximum(high, 0.0) / self.limit
+        below = np.minimum(low, 0.0) / self.lower
+        worst = np.maximum(above, below)
+        if not np.any(worst > 1.0 + rtol):
+            return None
+        j = int(np.argmax(worst))
+        hi = bool(above[j] >= below[j])
+        times = t_high if hi else t_low
+        t = None if times is None else float(np.asarray(times)[j])
+        return self.describe_violation(j, t, t, float(high[j] if hi else low[j]))  # type: ignore[arg-type]
 
     def path_form(self, geometry: Any) -> PathForm:
         """This constraint along a path ``q(s)`` (TOPP-RA form, see :class:`PathForm`).
 
         With ``q̇ = q'ṡ``, ``q̈ = q's̈ + q''ṡ²`` and ``q⃛ = q's⃛ + 3q''ṡs̈ + q'''ṡ³``:
-        velocity ``q'²·ṡ² ≤ v²`` (``power = 2``), acceleration ``−A ≤ q'·s̈ + q''·ṡ² ≤ A``,
-        jerk the third-order form.
+        velocity ``q'²·ṡ² ≤ v²`` (``power = 2``; as ``ṡ ≥ 0``, ``v`` is ``limit`` where
+        ``q' ≥ 0`` and ``−lower`` where ``q' < 0``), acceleration
+        ``lower ≤ q'·s̈ + q''·ṡ² ≤ limit``, jerk the third-order form.
 
         Parameters
         ----------
@@ -100,23 +152,29 @@ class JointDerivativeConstraint(Constraint):
         dq = path_field(geometry, "dq", who)
         zero = np.zeros_like(dq)
         lim = np.broadcast_to(self.limit, dq.shape)
+        low = np.broadcast_to(self.lower, dq.shape)
         if self.order == 1:
-            return PathForm(self, "second-order", zero, dq * dq, zero, np.full(dq.shape, -np.inf), lim * lim, 2)
+            v = np.where(dq >= 0.0, lim, -low)
+            return PathForm(self, "second-order", zero, dq * dq, zero, np.full(dq.shape, -np.inf), v * v, 2)
         ddq = path_field(geometry, "ddq", who)
         if self.order == 2:
-            return PathForm(self, "second-order", dq, ddq, zero, -lim, lim)
+            return PathForm(self, "second-order", dq, ddq, zero, low, lim)
         dddq = path_field(geometry, "dddq", who)
-        return PathForm(self, "third-order", dq, 3.0 * ddq, dddq, -lim, lim)
+        return PathForm(self, "third-order", dq, 3.0 * ddq, dddq, low, lim)
 
     def evaluate(self, samples: Any) -> Evaluation:
         values = getattr(samples, _SAMPLE_FIELD[self.order])
-        ratio = np.abs(values) / self.limit
+        ratio = np.maximum(np.maximum(values, 0.0) / self.limit, np.minimum(values, 0.0) / self.lower)
         worst = float(np.max(ratio)) if ratio.size else 0.0
         return Evaluation(self, samples.t, values, ratio, self.scale_for_ratio(worst))
 
     def describe_violation(self, component: int, time: float, peak_time: float, value: float) -> Violation:
-        return Violation(self.quantity, component + 1, time, abs(value), self.limit_of(component),
-                         _derivative_unit(self.order, self.units, component), peak_time)
+        unit = _derivative_unit(self.order, self.units, component)
+        if self.signed:
+            side = "max" if value >= 0.0 else "min"
+            bound = self.limit[component] if side == "max" else self.lower[component]
+            return Violation(self.quantity, component + 1, time, float(value), float(bound), unit, peak_time, side)
+        return Violation(self.quantity, component + 1, time, abs(value), self.limit_of(component), unit, peak_time)
 
 
 class JointPositionConstraint(Constraint):
@@ -301,7 +359,11 @@ def joint_constraints(
     for name in ("velocity", "acceleration", "jerk"):
         value = getattr(limits, name)
         if name in wanted and value is not None:
-            out.append(JointDerivativeConstraint(name, value, units=units))
+            if name in SIGNED_QUANTITIES:  # the signed bounds (as given, or ±the symmetric one)
+                out.append(JointDerivativeConstraint(name, getattr(limits, f"{name}_max"),
+                                                     lower=getattr(limits, f"{name}_min"), units=units))
+            else:
+                out.append(JointDerivativeConstraint(name, value, units=units))
     if "torque" in wanted and limits.torque is not None and robot is not None:
         out.append(JointTorqueConstraint(robot, limits.torque))
     return tuple(out)

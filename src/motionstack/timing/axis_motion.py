@@ -184,29 +184,17 @@ def motion_spec(
             raise InvalidInput(f"`limits` must be a JointLimits, got {type(limits).__name__}")
         limits = limits.broadcast(dof)
         _check_endpoints(q0, q1, limits)
-        if limits.velocity is not None:
-            # a double-S start state beyond the limits brakes first; a target state must be inside
-            checked = (("v1", v1v),) if law == "double_s" else (("v0", v0v), ("v1", v1v))
-            for name, vb in checked:
-                bad = np.flatnonzero(np.abs(vb) > limits.velocity * (1 + 1e-12))
-                if bad.size:
-                    i = int(bad[0])
-                    raise LimitViolation(
-                        f"`{name}` of joint {i + 1} = {float(vb[i])!r} exceeds the velocity limit "
-                        f"{float(limits.velocity[i])!r} — hint: a boundary velocity must lie within the limit"
-                    )
+        signed = law == "double_s"  # double-S plans with the signed bounds; other laws with the symmetric one
+        # a double-S start state beyond the limits brakes first; a target state must be inside
+        checked = (("v1", v1v),) if law == "double_s" else (("v0", v0v), ("v1", v1v))
+        for name, vb in checked:
+            _check_boundary(name, vb, limits, "velocity", signed=signed)
     if (np.any(a0v) or np.any(a1v)) and law not in ("quintic", "double_s"):
         raise InvalidInput(f"boundary accelerations `a0`/`a1` need law 'quintic' or 'double_s', got {law!r}")
     if (np.any(a0v) or np.any(a1v)) and law == "double_s" and limits is None:
         raise InvalidInput("law 'double_s' with boundary accelerations `a0`/`a1` needs `limits` (JointLimits)")
-    if limits is not None and limits.acceleration is not None and law == "double_s":
-        bad = np.flatnonzero(np.abs(a1v) > limits.acceleration * (1 + 1e-12))
-        if bad.size:
-            i = int(bad[0])
-            raise LimitViolation(
-                f"`a1` of joint {i + 1} = {float(a1v[i])!r} exceeds the acceleration limit "
-                f"{float(limits.acceleration[i])!r} — hint: a target acceleration must lie within the limit"
-            )
+    if limits is not None and law == "double_s":
+        _check_boundary("a1", a1v, limits, "acceleration", signed=True)
     with np.errstate(over="ignore", invalid="ignore"):
         h = q1 - q0
     check_finite_result("q1 − q0", h, cause="`q0`/`q1` are too far apart for floating point")
@@ -214,6 +202,39 @@ def motion_spec(
     # timing would under/overflow); the end position is then off by less than this.
     h = np.where(np.abs(h) < TINY_MOTION, 0.0, h)
     return MotionSpec(q0, q1, h, v0v, v1v, a0v, a1v, limits, big_t, law, sync, accel_time)
+
+
+def _check_boundary(name: str, x: FloatArray, limits: JointLimits, quantity: str, *, signed: bool) -> None:
+    """Raise :class:`LimitViolation` if the boundary ``quantity`` ``x`` leaves the limits.
+
+    ``signed``: against ``[quantity_min, quantity_max]``; else against the symmetric
+    ``quantity`` (which is ``min(max, −min)`` for signed bounds: what the other laws plan with).
+    """
+    sym = getattr(limits, quantity)
+    if sym is None:
+        return
+    unit = "rad/s" if quantity == "velocity" else "rad/s²"
+    what = "a boundary velocity" if quantity == "velocity" else "a target acceleration"
+    lo, hi = getattr(limits, f"{quantity}_min"), getattr(limits, f"{quantity}_max")
+    if signed and limits.asymmetric(quantity):
+        above, below = x > hi * (1 + 1e-12), x < lo * (1 + 1e-12)
+        bad = np.flatnonzero(above | below)
+        if bad.size:
+            i = int(bad[0])
+            side, field, bound = ("above", "max", hi[i]) if above[i] else ("below", "min", lo[i])
+            raise LimitViolation(
+                f"`{name}` of joint {i + 1} = {float(x[i])!r} {unit} is {side} `{quantity}_{field}` = "
+                f"{float(bound)!r} {unit} — hint: {what} must lie within [{quantity}_min, {quantity}_max]"
+            )
+        return
+    bad = np.flatnonzero(np.abs(x) > sym * (1 + 1e-12))
+    if bad.size:
+        i = int(bad[0])
+        kind = "the" if not limits.asymmetric(quantity) else "the symmetric (min(max, −min))"
+        raise LimitViolation(
+            f"`{name}` of joint {i + 1} = {float(x[i])!r} exceeds {kind} {quantity} limit "
+            f"{float(sym[i])!r} — hint: {what} must lie within the limit"
+        )
 
 
 def _check_endpoints(q0: FloatArray, q1: FloatArray, limits: JointLimits) -> None:
@@ -375,9 +396,12 @@ def verify_motion(traj: SynchronizedTrajectory | PiecewisePolynomial, limits: Jo
         verify_limits(traj, limits, what=what, hint="lengthen the duration or lower the boundary velocities",
                       smooth_alternative="law 'double_s', 'quintic' or 'septic'")
         return
-    found = (c.violation_of_peaks(motion_extrema(traj, c.order).peak)
-             for c in joint_constraints(limits, quantities=("velocity", "acceleration", "jerk")))
-    problems = [v.describe() for v in found if v is not None]
+    problems = []
+    for c in joint_constraints(limits, quantities=("velocity", "acceleration", "jerk")):
+        e = motion_extrema(traj, c.order)  # signed: each side against its own bound
+        v = c.violation_of_extrema(e.low, e.high)
+        if v is not None:
+            problems.append(v.describe())
     if problems:
         raise LimitViolation(f"{what}: " + "; ".join(problems))
     if limits.jerk is not None and isinstance(traj.parameter, ProfileParameter):

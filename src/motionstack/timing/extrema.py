@@ -61,11 +61,13 @@ def limit_ratios(pp: PiecewisePolynomial, limits: JointLimits) -> dict[str, floa
     """Worst ratio ``peak / limit`` over joints for each given derivative limit.
 
     Keys among ``velocity``, ``acceleration`` and ``jerk``; quantities without a limit are
-    omitted. A uniform time scaling by ``k`` divides them by ``k``, ``k²`` and ``k³``.
+    omitted. Against signed (asymmetric) bounds a positive value is measured against the
+    maximum, a negative one against the minimum. A uniform time scaling by ``k`` divides them by ``k``, ``k²`` and ``k³``.
     """
     out: dict[str, float] = {}
     for c in joint_constraints(limits, quantities=("velocity", "acceleration", "jerk")):
-        out[c.quantity] = float(np.max(c.ratio_of_peaks(extrema(pp, c.order).peak)))
+        e = extrema(pp, c.order)
+        out[c.quantity] = float(np.max(c.ratio_of_extrema(e.low, e.high)))  # signed bounds: each side its own
     return out
 
 
@@ -154,7 +156,7 @@ def verify_limits(
             v = c.violation_of_extrema(ext.low, ext.high, ext.t_low, ext.t_high, rtol=rtol)
         else:
             ext = extrema(pp, c.order)
-            v = c.violation_of_peaks(ext.peak, ext.t_peak, rtol=rtol)
+            v = c.violation_of_extrema(ext.low, ext.high, ext.t_low, ext.t_high, rtol=rtol)
         if v is not None:
             problems.append(v.describe() + _segment_of(v.time, knot_times))
     if problems:
