@@ -81,7 +81,11 @@ def point_to_point(
         Start and goal configuration, rad (or m), dof ≥ 1.
     limits : JointLimits, optional
         Velocity and acceleration limits (and jerk for ``double_s``; position limits are
-        checked). With limits the motion is as fast as they allow.
+        checked). With limits the motion is as fast as they allow. Asymmetric velocity or
+        acceleration bounds (``velocity_min``/``velocity_max``, ...) are planned exactly by
+        ``double_s`` (time-synchronised, from any state, even rest to rest); the other laws
+        plan with the largest symmetric bounds inside them (``limits.velocity`` =
+        ``min(velocity_max, −velocity_min)``: conservative) and check the signed ones.
     duration : float, optional
         Duration, s. With ``limits`` too, it must be at least the minimum they allow.
     law : str
@@ -139,8 +143,8 @@ def point_to_point(
         if spec.limits is not None:
             verify_motion(motion.trajectory, spec.limits, what=f"{spec.law} point-to-point motion")
     elif spec.law == "double_s" and spec.limits is not None and (
-            spec.has_boundary_velocity or spec.has_boundary_acceleration):
-        motion = state_to_state_motion(spec)
+            spec.has_boundary_velocity or spec.has_boundary_acceleration or spec.limits.is_asymmetric):
+        motion = state_to_state_motion(spec)  # the signed bounds: asymmetric limits plan here, even rest to rest
     elif spec.has_boundary_velocity and spec.law not in ("trapezoidal", "double_s"):
         raise InvalidInput(
             f"boundary velocities `v0`/`v1` need law 'cubic', 'quintic', 'trapezoidal' or "

@@ -18,7 +18,7 @@ from ..errors import InvalidInput, LimitViolation
 from ..limits import JointLimits
 from ..timing.axis_motion import LAW_NAMES, PROFILE_LAWS, TINY_MOTION, LawChoice
 from ..timing.laws import LAWS
-from ..timing.profile_synchronization import common_duration, profile_limits
+from ..timing.profile_synchronization import common_duration, profile_limits, signed_profile_limits
 from ..timing.rest_to_rest import rest_to_rest_duration
 from ..timing.state_sync import batch_blocks, batch_durations
 from ..timing.time_optimal_profile import duration_table, peak_nodes, peak_roots, solve_time_optimal
@@ -45,7 +45,11 @@ def point_to_point_durations(
     q0, q1 : array_like, shape (P, dof)
         Start and goal of each problem, rad.
     limits : JointLimits
-        The same limits for every problem (dof entries).
+        The same limits for every problem (dof entries). With asymmetric velocity or
+        acceleration bounds, ``double_s`` durations are those of the signed bounds (the
+        compiled state-to-state kernel, even rest to rest), the other laws' those of the
+        symmetric ``limits.velocity``/``limits.acceleration`` (conservative), as
+        :func:`~motionstack.joint.point_to_point` plans them.
     law : str
         As for :func:`~motionstack.joint.point_to_point`.
     v0, v1 : array_like, shape (P, dof), optional
@@ -100,7 +104,7 @@ def point_to_point_durations(
     has_acc = a0 is not None or a1 is not None
     if has_acc and law != "double_s":
         raise InvalidInput(f"batch durations with boundary accelerations `a0`/`a1` need 'double_s', got {law!r}")
-    if law == "double_s" and (has_vel or has_acc):
+    if law == "double_s" and (has_vel or has_acc or limits.is_asymmetric):
         return _state_to_state_durations(h, v0, a0, v1, a1, limits)
     if law not in PROFILE_LAWS:
         if has_vel:
@@ -139,8 +143,8 @@ def point_to_point_durations(
 
 def _state_to_state_durations(h: FloatArray, v0: ArrayLike | None, a0: ArrayLike | None, v1: ArrayLike | None,
                               a1: ArrayLike | None, limits: JointLimits) -> FloatArray:
-    """Double-S durations from start states to target states (compiled kernel)."""
-    v, a, j = profile_limits(limits, "double_s")
+    """Double-S durations from start states to target states (compiled kernel), signed bounds."""
+    v_max, v_min, a_max, a_min, j = signed_profile_limits(limits, "double_s")
     h = np.where(np.abs(h) < TINY_MOTION, 0.0, h)
     states = []
     for name, arr in (("v0", v0), ("a0", a0), ("v1", v1), ("a1", a1)):
@@ -149,13 +153,18 @@ def _state_to_state_durations(h: FloatArray, v0: ArrayLike | None, a0: ArrayLike
             raise InvalidInput(f"wrong argument size: `{name}` expected shape {h.shape}, got {x.shape}")
         states.append(np.ascontiguousarray(x))
     v0a, a0a, v1a, a1a = states
-    for name, arr, lim in (("v1", v1a, v), ("a1", a1a, a)):
-        bad = np.argwhere(np.abs(arr) > lim * (1 + 1e-12))
+    for name, arr, hi, lo in (("v1", v1a, v_max, v_min), ("a1", a1a, a_max, a_min)):
+        above, below = arr > hi * (1 + 1e-12), arr < lo * (1 + 1e-12)
+        bad = np.argwhere(above | below)
         if bad.size:
             i, k = (int(x) for x in bad[0])
-            raise LimitViolation(f"problem {i + 1}: `{name}` of joint {k + 1} = {float(arr[i, k])!r} exceeds its "
-                                 f"limit {float(lim[k])!r} — hint: a target state must lie within the limits")
-    lims = [np.ascontiguousarray(x, dtype=np.float64) for x in (v, -v, a, -a, j)]
+            if not limits.is_asymmetric:
+                raise LimitViolation(f"problem {i + 1}: `{name}` of joint {k + 1} = {float(arr[i, k])!r} exceeds its "
+                                     f"limit {float(hi[k])!r} — hint: a target state must lie within the limits")
+            side, bound = ("above its maximum", hi[k]) if above[i, k] else ("below its minimum", lo[k])
+            raise LimitViolation(f"problem {i + 1}: `{name}` of joint {k + 1} = {float(arr[i, k])!r} is {side} "
+                                 f"{float(bound)!r} — hint: a target state must lie within the limits")
+    lims = [np.ascontiguousarray(x, dtype=np.float64) for x in (v_max, v_min, a_max, a_min, j)]
     out = batch_durations(np.ascontiguousarray(h), v0a, a0a, v1a, a1a, *lims)
     bad = np.flatnonzero(~np.isfinite(out))
     if bad.size:

@@ -12,14 +12,16 @@ import numpy as np
 
 from ..errors import LimitViolation
 from ..timing.axis_motion import MotionSpec, SynchronizedMotion, check_given_duration, verify_motion
-from ..timing.profile_synchronization import profile_limits
+from ..timing.profile_synchronization import signed_profile_limits
 from ..timing.state_motion import plan_state_to_state
 
 __all__ = ["state_to_state_motion"]
 
 
 def state_to_state_motion(spec: MotionSpec) -> SynchronizedMotion:
-    """The double-S motion of ``spec`` (limits given) with boundary velocities/accelerations.
+    """The double-S motion of ``spec`` (limits given) with boundary velocities/accelerations
+    or asymmetric limits (the signed bounds ``velocity_min ≤ q̇ ≤ velocity_max``,
+    ``acceleration_min ≤ q̈ ≤ acceleration_max``; Ruckig's ``min_velocity``/``min_acceleration``).
 
     Raises
     ------
@@ -29,8 +31,8 @@ def state_to_state_motion(spec: MotionSpec) -> SynchronizedMotion:
         common duration (joints numbered from 1).
     """
     limits = spec.limits
-    v, a, j = profile_limits(limits, "double_s")
-    plan = plan_state_to_state(spec.h, spec.v0, spec.a0, spec.v1, spec.a1, v, -v, a, -a, j,
+    v_max, v_min, a_max, a_min, j = signed_profile_limits(limits, "double_s")
+    plan = plan_state_to_state(spec.h, spec.v0, spec.a0, spec.v1, spec.a1, v_max, v_min, a_max, a_min, j,
                                duration=spec.duration, limits=limits)
     if spec.duration is not None:
         check_given_duration(spec.duration, float(np.max(plan.min_durations)))

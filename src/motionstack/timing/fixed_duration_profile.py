@@ -34,8 +34,9 @@ def velocity_change(v: FloatArray, a: FloatArray, vt: FloatArray, a_max: float, 
     ``(v, a)``. Segments: jerk ±j, a plateau on the acceleration limit, jerk ∓j.
     """
     v, a, vt = np.broadcast_arrays(*(np.asarray(x, dtype=np.float64) for x in (v, a, vt)))
-    if to_state:  # time reversal: (vt,0) → (v,a) is the reverse of (v,−a) → (vt,0)
-        t, jk = velocity_change(v, -a, vt, a_max, a_min, j)
+    if to_state:  # time reversal: (vt,0) → (v,a) is the reverse of (v,−a) → (vt,0), whose
+        # accelerations are negated: bounded by [−a_max, −a_min] (matters for asymmetric limits)
+        t, jk = velocity_change(v, -a, vt, -a_min, -a_max, j)
         return t[..., ::-1], jk[..., ::-1]
     up = vt >= v + a * np.abs(a) / (2.0 * j)
     s = np.where(up, 1.0, -1.0)

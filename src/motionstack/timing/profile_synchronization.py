@@ -32,7 +32,7 @@ from .time_optimal_profile import (
 )
 from .trapezoidal import trapezoid_coeffs
 
-__all__ = ["common_duration", "profile_limits", "synchronize_profiles"]
+__all__ = ["common_duration", "profile_limits", "signed_profile_limits", "synchronize_profiles"]
 
 # Shape used for a double-S over a given duration without limits: the time-optimal
 # profile for normalised limits v = 1, a = 4, j = 32 over h = 1 (acceleration phases
@@ -45,6 +45,11 @@ _SYNC_ITER = 20
 
 def profile_limits(limits: JointLimits, law: str) -> tuple[FloatArray, FloatArray, FloatArray]:
     """Velocity, acceleration and jerk limits (jerk ``inf`` for ``trapezoidal``), shape (dof,) each.
+
+    Symmetric bounds (rad/s, rad/s², rad/s³): with asymmetric limits, the largest
+    symmetric ones inside them (``min(velocity_max, −velocity_min)``: conservative) —
+    what the profiles of this module plan with. :func:`signed_profile_limits` gives the
+    signed bounds the state-to-state planner uses.
 
     Raises
     ------
@@ -59,6 +64,22 @@ def profile_limits(limits: JointLimits, law: str) -> tuple[FloatArray, FloatArra
     else:
         jerk = np.full(limits.dof, np.inf)
     return limits.velocity, limits.acceleration, jerk
+
+
+def signed_profile_limits(limits: JointLimits, law: str = "double_s") -> tuple[FloatArray, ...]:
+    """``(v_max, v_min, a_max, a_min, j)``, shape (dof,) each: the signed bounds (rad/s,
+    rad/s², and the jerk limit rad/s³; ``inf`` for ``trapezoidal``) in the argument order
+    of :func:`~motionstack.timing.state_motion.plan_state_to_state`.
+
+    Symmetric limits give ``v_min = −v_max`` (the same for acceleration).
+
+    Raises
+    ------
+    InvalidInput
+        As :func:`profile_limits`.
+    """
+    _, _, jerk = profile_limits(limits, law)
+    return limits.velocity_max, limits.velocity_min, limits.acceleration_max, limits.acceleration_min, jerk
 
 
 def common_duration(t_joint: FloatArray, still: FloatArray, table: DurationTable, *,
