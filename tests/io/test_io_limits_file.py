@@ -84,5 +84,26 @@ def test_hostile_limits_files(tmp_path):
 
 
 def test_the_schema_is_a_pydantic_model():
-    assert tuple(LimitsFile.model_fields) == ("position_min", "position_max", "velocity", "acceleration", "jerk", "torque")
+    assert tuple(LimitsFile.model_fields) == ("position_min", "position_max", "velocity", "acceleration", "jerk", "torque",
+                                              "velocity_min", "velocity_max", "acceleration_min", "acceleration_max")
     assert LimitsFile.model_validate({"velocity": [1, 2]}).velocity == [1.0, 2.0]
+
+
+def test_signed_bounds_are_read(tmp_path):
+    lim = load_limits(write(tmp_path, "velocity_min: [-1, -2]\nvelocity_max: [3, 2]\nacceleration_max: [5, 6]\n"
+                                      "acceleration_min: [-2.5, -6]\njerk: [50, 60]\n"), 2)
+    np.testing.assert_array_equal(lim.velocity_min, [-1.0, -2.0])
+    np.testing.assert_array_equal(lim.velocity, [1.0, 2.0])  # the conservative symmetric bound
+    np.testing.assert_array_equal(lim.acceleration_min, [-2.5, -6.0])
+    assert lim.is_asymmetric
+
+
+@pytest.mark.parametrize("text, where, message", [
+    ("velocity_min: [-1, 0.5]\n", "line 1, column 20", "`velocity_min`, joint 2: must be < 0, got 0.5"),
+    ("acceleration_max: [2, -1]\n", "line 1, column 23", "`acceleration_max`, joint 2: must be > 0, got -1"),
+    ("velocity_max: [1]\n", "line 1", "`velocity_max` needs 2 values (rad/s or m/s), one per joint, got 1"),
+    ("velocity: [1, 1]\nvelocity_max: [2, 2]\n", "line 2", "ambiguous"),
+])
+def test_invalid_signed_bounds_are_located(tmp_path, text, where, message):
+    text_of = error_of(write(tmp_path, text), dof=2)
+    assert where in text_of and message in text_of, text_of

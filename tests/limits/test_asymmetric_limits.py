@@ -42,8 +42,8 @@ def _samples(qd, qdd=None):
     (dict(velocity_max=[[1.0]]), r"scalar or 1-D"),
     (dict(velocity_min=[]), r"empty"),
     # both forms and they disagree: ambiguous
-    (dict(velocity=[1.0], velocity_max=[2.0]), r"`velocity` and `velocity_min`/`velocity_max` are both given and "
-                                                r"disagree for joint 1: 1.0 vs \[-2.0, 2.0\] \(ambiguous\)"),
+    (dict(velocity=[1.0], velocity_max=[2.0]), r"`velocity` and `velocity_min`/`velocity_max` disagree for joint 1: "
+                                                r"1.0 vs \[-2.0, 2.0\] \(ambiguous\) — hint: give one form, not both"),
     (dict(acceleration=[1.0, 3.0], acceleration_min=[-1.0, -2.0], acceleration_max=[1.0, 5.0]),
      r"disagree for joint 2: 3.0 vs \[-2.0, 5.0\]"),
 ])

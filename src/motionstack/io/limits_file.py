@@ -10,7 +10,16 @@ One list per field, one value per joint, in SI (rad or m based), every field opt
     position_max: [6.28, 6.28, 3.14, 6.28, 6.28, 6.28]
 
 ``velocity``, ``acceleration``, ``jerk`` and ``torque`` are symmetric bounds, finite and
-> 0. A field left out is unlimited (``None`` in :class:`~motionstack.limits.JointLimits`);
+> 0. Velocity and acceleration may instead be bounded asymmetrically, with signed values::
+
+    velocity_min:     [-1.5, -3.15, -3.15, -3.2, -3.2, -3.2]   # rad/s, each < 0
+    velocity_max:     [3.15, 3.15, 3.15, 3.2, 3.2, 3.2]        # rad/s, each > 0
+    acceleration_min: [-4, -8, -8, -12, -12, -12]              # rad/s², each < 0
+    acceleration_max: [8, 8, 8, 12, 12, 12]                    # rad/s², each > 0
+
+(a missing side mirrors the other; ``velocity`` beside ``velocity_min``/``velocity_max``
+must equal ``min(velocity_max, −velocity_min)``, else the file is ambiguous and refused).
+A field left out is unlimited (``None`` in :class:`~motionstack.limits.JointLimits`);
 combine with the robot's own limits as the caller sees fit.
 """
 
@@ -29,12 +38,16 @@ from .yaml_loader import YamlDocument, read_yaml_file
 __all__ = ["LIMIT_FIELDS", "LimitsFile", "limits_from_document", "load_limits"]
 
 #: The fields of a limits file, in :class:`JointLimits` order.
-LIMIT_FIELDS = ("position_min", "position_max", "velocity", "acceleration", "jerk", "torque")
+LIMIT_FIELDS = ("position_min", "position_max", "velocity", "acceleration", "jerk", "torque",
+                "velocity_min", "velocity_max", "acceleration_min", "acceleration_max")
 
 _Positive = Annotated[float, Field(gt=0, allow_inf_nan=False)]
+_Negative = Annotated[float, Field(lt=0, allow_inf_nan=False)]
 _Finite = Annotated[float, Field(allow_inf_nan=False)]
 _UNITS = {"position_min": "rad or m", "position_max": "rad or m", "velocity": "rad/s or m/s",
-          "acceleration": "rad/s² or m/s²", "jerk": "rad/s³ or m/s³", "torque": "N·m or N"}
+          "acceleration": "rad/s² or m/s²", "jerk": "rad/s³ or m/s³", "torque": "N·m or N",
+          "velocity_min": "rad/s or m/s", "velocity_max": "rad/s or m/s",
+          "acceleration_min": "rad/s² or m/s²", "acceleration_max": "rad/s² or m/s²"}
 
 
 class LimitsFile(BaseModel):
@@ -48,6 +61,10 @@ class LimitsFile(BaseModel):
     acceleration: Annotated[list[_Positive], Field(min_length=1)] | None = None
     jerk: Annotated[list[_Positive], Field(min_length=1)] | None = None
     torque: Annotated[list[_Positive], Field(min_length=1)] | None = None
+    velocity_min: Annotated[list[_Negative], Field(min_length=1)] | None = None
+    velocity_max: Annotated[list[_Positive], Field(min_length=1)] | None = None
+    acceleration_min: Annotated[list[_Negative], Field(min_length=1)] | None = None
+    acceleration_max: Annotated[list[_Positive], Field(min_length=1)] | None = None
 
 
 def limits_from_document(doc: YamlDocument, dof: int) -> JointLimits:
@@ -70,8 +87,10 @@ def limits_from_document(doc: YamlDocument, dof: int) -> JointLimits:
     ------
     InvalidInput
         One located line: an unknown field, a value that is not a finite number (or not
-        > 0 for velocity, acceleration, jerk and torque), a list whose length is not
-        ``dof``, or ``position_min`` ≥ ``position_max`` for a joint (joints numbered from 1).
+        > 0 for velocity, acceleration, jerk, torque and the ``*_max`` bounds, not < 0 for
+        ``velocity_min``/``acceleration_min``), a list whose length is not ``dof``,
+        ``position_min`` ≥ ``position_max`` for a joint (joints numbered from 1), or a
+        symmetric bound beside signed ones that it disagrees with.
     """
     if isinstance(dof, bool) or not isinstance(dof, int) or dof < 1:
         raise InvalidInput(f"`dof` must be an integer ≥ 1, got {dof!r}")
@@ -87,7 +106,9 @@ def limits_from_document(doc: YamlDocument, dof: int) -> JointLimits:
             if not a < b:
                 raise doc.error(f"`position_min`, joint {i + 1}: must be < `position_max` ({b:g}), got {a:g}",
                                 ("position_min", i))
-    return JointLimits(**values)
+    signed = [n for n in values if n.endswith(("_min", "_max")) and not n.startswith("position")]
+    # the one rule left to JointLimits: a symmetric bound given beside signed ones must agree
+    return doc.located((signed[0],) if signed else (), lambda: JointLimits(**values))
 
 
 def load_limits(path: str | os.PathLike[str], dof: int) -> JointLimits:

@@ -195,9 +195,8 @@ class JointLimits:
             if off.size:
                 i = int(off[0])
                 raise InvalidInput(
-                    f"`{quantity}` and `{lo_name}`/`{hi_name}` are both given and disagree for joint {i + 1}: "
-                    f"{float(sym[i])!r} vs [{float(lo[i])!r}, {float(hi[i])!r}] (ambiguous) — hint: give either "
-                    f"the symmetric `{quantity}` or the signed bounds (a missing side mirrors the other)")
+                    f"`{quantity}` and `{lo_name}`/`{hi_name}` disagree for joint {i + 1}: {float(sym[i])!r} vs "
+                    f"[{float(lo[i])!r}, {float(hi[i])!r}] (ambiguous) — hint: give one form, not both")
         else:
             out.append((quantity, conservative))
         object.__setattr__(self, lo_name, lo)
