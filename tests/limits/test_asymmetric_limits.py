@@ -162,3 +162,20 @@ def test_derivative_constraint_extrema_and_path_form_per_side():
         JointDerivativeConstraint("velocity", [1.0], lower=[0.5])
     (vc,) = joint_constraints(JointLimits(velocity_min=[-1.0], velocity_max=[2.0]))
     assert vc.limit.tolist() == [2.0] and vc.lower.tolist() == [-1.0]
+
+
+def test_robot_with_limits_takes_signed_bounds():
+    from motionstack import LimitWarning
+    from motionstack.robot import load
+
+    with pytest.warns(LimitWarning):
+        r = load("arm7")  # acceleration and jerk assumed
+    assert set(r.assumed_limits) == {"acceleration", "jerk"}
+    asym = r.with_limits(JointLimits(acceleration_min=[-2.0] * 7, acceleration_max=[6.0] * 7))
+    assert asym.limits.acceleration_min.tolist() == [-2.0] * 7 and asym.limits.acceleration.tolist() == [2.0] * 7
+    assert asym.assumed_limits == ("jerk",) and asym.limits.jerk.tolist() == [20.0] * 7  # follows the symmetric bound
+    np.testing.assert_array_equal(asym.limits.velocity, r.limits.velocity)
+    sym = asym.with_limits(JointLimits(velocity=[1.0] * 7))
+    assert sym.limits.velocity_min.tolist() == [-1.0] * 7 and sym.limits.acceleration_max.tolist() == [6.0] * 7
+    back = asym.with_limits(JointLimits(acceleration=[3.0] * 7))  # one form replaces all of them
+    assert not back.limits.is_asymmetric and back.limits.acceleration_min.tolist() == [-3.0] * 7

@@ -59,14 +59,11 @@ def _limits(dof: int, vmax: np.ndarray | None, amax: np.ndarray | None, jmax: np
             raise InvalidInput("give both `--vmax` and `--amax` (and optionally `--jmax`), or `--duration`")
     b = None if base is None else (base.broadcast(dof) if base.dof == 1 and dof > 1 else base)
 
-    def pick(option: str, given: np.ndarray | None, field: str) -> np.ndarray | None:
-        value = per_joint(option, given, dof, factor)
-        return value if value is not None else getattr(b, field, None)
-
-    return JointLimits(position_min=getattr(b, "position_min", None), position_max=getattr(b, "position_max", None),
-                       torque=getattr(b, "torque", None),
-                       velocity=pick("--vmax", vmax, "velocity"), acceleration=pick("--amax", amax, "acceleration"),
-                       jerk=pick("--jmax", jmax, "jerk"))
+    options = {"velocity": per_joint("--vmax", vmax, dof, factor), "acceleration": per_joint("--amax", amax, dof, factor),
+               "jerk": per_joint("--jmax", jmax, dof, factor)}
+    given = {name: value for name, value in options.items() if value is not None}
+    # the base's fields as given (signed velocity/acceleration bounds kept unless an option replaces them)
+    return JointLimits(**given) if b is None else b.updated(**given)
 
 
 def _run(law: str, q0: np.ndarray, q1: np.ndarray, v0: np.ndarray | None, v1: np.ndarray | None,

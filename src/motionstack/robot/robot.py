@@ -12,7 +12,6 @@ from __future__ import annotations
 import os
 import warnings
 from collections.abc import Sequence
-from dataclasses import replace
 from typing import Any, Literal
 
 import numpy as np
@@ -373,7 +372,9 @@ class Robot(KinematicsMethods, InverseKinematicsMethods, DynamicsMethods):
         limits : JointLimits
             For :attr:`dof` joints (or one joint, broadcast); fields left None keep the
             current values. Given fields are no longer :attr:`assumed_limits`; a jerk limit
-            that was assumed from the acceleration follows a new acceleration limit.
+            that was assumed from the acceleration follows a new acceleration limit. Any
+            form of a velocity or acceleration bound (symmetric or signed, e.g.
+            ``velocity_min``) replaces every form of it.
 
         Returns
         -------
@@ -387,11 +388,12 @@ class Robot(KinematicsMethods, InverseKinematicsMethods, DynamicsMethods):
         if not isinstance(limits, JointLimits):
             raise InvalidInput(f"`limits` must be a JointLimits, got {type(limits).__name__}")
         new = limits.broadcast(self.dof)
-        given = {f: getattr(new, f) for f in _LIMIT_FIELDS if getattr(new, f) is not None}
-        merged = replace(self._limits, **given)
-        assumed = tuple(f for f in self._assumed if f not in given)
-        if "jerk" in assumed and "acceleration" in given:
-            merged = replace(merged, jerk=JERK_PER_ACCELERATION * merged.acceleration)
+        given = new.given_fields()  # signed bounds (velocity_min, ...) replace a quantity's every form
+        merged = self._limits.updated(**given)
+        quantities = {f.removesuffix("_min").removesuffix("_max") if not f.startswith("position") else f for f in given}
+        assumed = tuple(f for f in self._assumed if f not in quantities)
+        if "jerk" in assumed and "acceleration" in quantities:
+            merged = merged.updated(jerk=JERK_PER_ACCELERATION * merged.acceleration)
         return self._replace(limits=merged, assumed_limits=assumed)
 
     # --- properties ---------------------------------------------------------------------
