@@ -2,6 +2,8 @@
 
 * :func:`point_to_point` — every joint starts and stops together (laws, trapezoidal,
   double-S; phase/time synchronisation); :func:`point_to_point_durations` for batches.
+* :func:`through_waypoints` (or ``point_to_point(..., waypoints=)``) — jerk-limited and
+  near time-optimal through intermediate waypoints with free or given pass states.
 * :func:`interpolate` — through via points: ``polynomial``, ``cubic``, ``spline``,
   ``lspb``, ``tvp``, ``353``, ``434``; :func:`min_time_spline` for the fastest spline timing.
 """
@@ -12,6 +14,8 @@ from .point_to_point import LAW_NAMES, PointToPoint, point_to_point
 from .point_to_point_durations import point_to_point_durations
 from .polynomial_fit import COND_WARN, IllConditioned
 from .travel_time import TravelTimeResult, min_time_spline
+from .waypoint_bound import waypoint_lower_bound
+from .waypoints import WaypointMotion, through_waypoints
 
 __all__ = [
     "COND_WARN",
@@ -27,4 +31,7 @@ __all__ = [
     "min_time_spline",
     "point_to_point",
     "point_to_point_durations",
+    "through_waypoints",
+    "waypoint_lower_bound",
+    "WaypointMotion",
 ]

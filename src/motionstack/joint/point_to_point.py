@@ -26,6 +26,7 @@ from ..timing.axis_motion import (
 from ..timing.multi_axis import synchronize
 from .boundary_polynomial import boundary_polynomial
 from .state_to_state import state_to_state_motion
+from .waypoints import WaypointMotion, waypoint_motion
 
 __all__ = ["LAW_NAMES", "LawChoice", "PointToPoint", "point_to_point"]
 
@@ -72,7 +73,10 @@ def point_to_point(
     a1: ArrayLike | None = None,
     sync: SyncChoice = "phase",
     accel_time: float | None = None,
-) -> PointToPoint:
+    waypoints: ArrayLike | None = None,
+    pass_velocities: ArrayLike | None = None,
+    pass_accelerations: ArrayLike | None = None,
+) -> PointToPoint | WaypointMotion:
     """Move all joints from ``q0`` to ``q1``, starting and stopping together.
 
     Parameters
@@ -99,10 +103,18 @@ def point_to_point(
     accel_time : float, optional
         ``trapezoidal`` over a given duration without limits: acceleration time ``Ta``
         (s, ≤ T/2; default T/3).
+    waypoints : array_like, shape (W, dof), optional
+        Intermediate configurations to pass in order, rad (``double_s`` with limits): a
+        near time-optimal jerk-limited motion through them
+        (:func:`~motionstack.joint.waypoints.through_waypoints`), returned as a
+        :class:`~motionstack.joint.waypoints.WaypointMotion` with ``waypoint_times``.
+    pass_velocities, pass_accelerations : array_like, shape (W, dof), optional
+        With ``waypoints``: the state at each waypoint, rad/s and rad/s²; ``None``
+        (default) or NaN entries = free (optimised for the shortest total time).
 
     Returns
     -------
-    PointToPoint
+    PointToPoint or WaypointMotion
         A trajectory; ``sample(t)`` gives arrays of shape (N, dof).
 
     Raises
@@ -132,6 +144,10 @@ def point_to_point(
     """
     spec = motion_spec(q0, q1, limits=limits, duration=duration, law=law, v0=v0, v1=v1, a0=a0, a1=a1,
                        sync=sync, accel_time=accel_time)
+    if waypoints is not None:
+        return waypoint_motion(spec, waypoints, pass_velocities, pass_accelerations)
+    if pass_velocities is not None or pass_accelerations is not None:
+        raise InvalidInput("`pass_velocities`/`pass_accelerations` need `waypoints`")
     if spec.law in ("cubic", "quintic") and (spec.has_boundary_velocity or spec.has_boundary_acceleration):
         if spec.accel_time is not None:
             raise InvalidInput("`accel_time` applies to law 'trapezoidal' over a duration without limits")
