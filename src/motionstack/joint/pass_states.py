@@ -26,7 +26,7 @@ import numpy as np
 from ..timing.state_sync import batch_durations
 from ..validation import FloatArray
 
-__all__ = ["PassStateSpace", "optimise_pass_states", "total_durations"]
+__all__ = ["PassStateSpace", "heuristic_starts", "optimise_pass_states", "total_durations"]
 
 _EDGE = 1e-9  # relative margin inside the leave-and-reach set of pass states
 _STEP0 = 0.5  # initial pattern step, in units of the coordinate range [-1, 1]
@@ -61,6 +61,14 @@ class PassStateSpace:
         v_known = np.where(np.isnan(vel_given), 0.0, np.abs(vel_given))
         self.acc_cap = np.minimum(w_cap, np.sqrt(2.0 * j * np.maximum(v - v_known, 0.0))) * (1.0 - _EDGE)
         self.lims = [np.ascontiguousarray(x, dtype=np.float64) for x in (v, -v, a, -a, j)]
+
+    def pinned(self, rows: list[int], joints: int | slice) -> PassStateSpace:
+        """The same space with the free pass states of waypoint ``rows``, ``joints`` fixed at rest."""
+        vel, acc = self.vel_given.copy(), self.acc_given.copy()
+        for given in (vel, acc):
+            block = given[rows, joints]
+            given[rows, joints] = np.where(np.isnan(block), 0.0, block)
+        return PassStateSpace(self.h, self.start, self.end, vel, acc, self.v, self.a, self.j)
 
     @property
     def shape(self) -> tuple[int, int, int]:
@@ -104,7 +112,7 @@ def total_durations(space: PassStateSpace, u: FloatArray) -> FloatArray:
     return t.reshape(c, s).sum(axis=1)
 
 
-def _starts(space: PassStateSpace) -> FloatArray:
+def heuristic_starts(space: PassStateSpace) -> FloatArray:
     """Candidate start coordinates (C, W, dof, 2): rest, and direction-consistent passes.
 
     Each joint passes a waypoint where it keeps its direction at a multiple of the lower
@@ -131,14 +139,15 @@ def _starts(space: PassStateSpace) -> FloatArray:
     return np.stack(out)
 
 
-def optimise_pass_states(space: PassStateSpace, *, max_sweeps: int = _MAX_SWEEPS,
+def optimise_pass_states(space: PassStateSpace, *, starts: FloatArray | None = None, max_sweeps: int = _MAX_SWEEPS,
                          step_tol: float = _STEP_TOL) -> tuple[FloatArray, float]:
     """Coordinates ``u`` (W, dof, 2) of near time-optimal pass states and their total time (s).
 
-    A batched coordinate pattern search on the exact total time from the best heuristic
-    start (:func:`_starts`); never worse than that start (rest at every waypoint among them).
+    A batched coordinate pattern search on the exact total time from the best of
+    ``starts`` (C, W, dof, 2) — by default the heuristic ones of :func:`heuristic_starts`,
+    rest at every waypoint among them, so the result is never slower than stopping.
     """
-    starts = _starts(space)
+    starts = heuristic_starts(space) if starts is None else np.asarray(starts, dtype=np.float64)
     totals = total_durations(space, starts)
     best = int(np.argmin(totals))
     u = starts[best].copy()

@@ -15,6 +15,8 @@ with ``waypoints=``.
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 from numpy.typing import ArrayLike
 
@@ -25,12 +27,14 @@ from ..timing.piecewise import PiecewisePolynomial
 from ..timing.profile_synchronization import profile_limits
 from ..timing.state_motion import plan_state_to_state
 from ..validation import FloatArray, as_float_array
-from .pass_states import PassStateSpace, optimise_pass_states
+from .pass_states import PassStateSpace, heuristic_starts, optimise_pass_states, total_durations
 
 __all__ = ["WaypointMotion", "through_waypoints", "waypoint_motion"]
 
 _PASS_RTOL = 1e-12  # relative slack on a given pass state against its limit
 _POSITION_FALLBACK = (0.5, 0.25, 0.0)  # free pass states scaled by these when a joint leaves its range
+_REPAIR = (0.999, 0.99, 0.97, 0.9, 0.75, 0.5, 0.0)  # pulls of a failed segment's free pass states toward rest
+_REPAIR_TRIES = 12  # candidate repairs built per failed segment (in order of total time)
 
 
 class WaypointMotion(SynchronizedMotion):
@@ -175,9 +179,9 @@ def waypoint_motion(spec: MotionSpec, waypoints: ArrayLike, pass_velocities: Arr
     h = np.where(np.abs(h) < 1e-14, 0.0, h)
     space = PassStateSpace(h, (spec.v0, spec.a0), (spec.v1, spec.a1), vel_given, acc_given, v, a, j)
     u, _ = optimise_pass_states(space)
+    cache: dict[bytes, _Segment] = {}
     for scale in (1.0, *_POSITION_FALLBACK):
-        vel, acc = space.states(u * scale)
-        traj, seg_t, t_min, brakes = _chain_trajectory(points, h, spec, vel, acc, v, a, j)
+        vel, acc, (traj, seg_t, t_min, brakes) = _build_repaired(points, h, spec, space, u * scale, cache)
         joint = _position_violation(traj, limits)
         if joint < 0:
             break
@@ -248,26 +252,108 @@ def _check_pass_states(vel: FloatArray, acc: FloatArray, v: FloatArray, a: Float
         )
 
 
+_Segment = tuple[FloatArray, FloatArray, float, FloatArray, bool]  # breaks, coeffs, T, min durations, brakes
+
+
+class _SegmentFailed(Exception):
+    """Segment ``segment`` (0-based) has no constructed profile of its synchronised duration."""
+
+    def __init__(self, segment: int, error: LimitViolation) -> None:
+        super().__init__(str(error))
+        self.segment, self.error = segment, error
+
+
+def _build_repaired(points: FloatArray, h: FloatArray, spec: MotionSpec, space: PassStateSpace, u: FloatArray,
+                    cache: dict[bytes, _Segment]
+                    ) -> tuple[FloatArray, FloatArray, tuple[PiecewisePolynomial, FloatArray, FloatArray, FloatArray]]:
+    """Pass velocities, accelerations and the chain of ``u``; where a segment's profiles cannot be built, its free pass states are pulled inward.
+
+    The compiled durations and the profile construction of
+    :func:`~motionstack.timing.state_motion.plan_state_to_state` can disagree (a duration
+    the kernel allows, inside a joint's unblocked range, that no constructed profile lasts
+    exactly). The free pass states at the ends of such a segment are then pulled toward
+    rest — the failing joint's alone or all joints', at one end or both, by each factor of
+    :data:`_REPAIR` — and the candidates are tried in order of their exact total time
+    (the last, all at rest, always builds). If none builds, the failing joint's pass states
+    at those ends are pinned at rest and the pass states searched again.
+    """
+    u = u.copy()
+    for _ in range(4 * h.shape[0]):  # at most a few repairs per segment
+        try:
+            vel, acc = space.states(u)
+            return vel, acc, _chain_trajectory(points, h, spec, vel, acc, cache)
+        except _SegmentFailed as failed:
+            i = failed.segment  # from waypoint row i − 1 to waypoint row i
+            rows = [r for r in (i - 1, i) if 0 <= r < u.shape[0]]
+            if not rows or not np.any(u[rows]):
+                raise failed.error from None
+            found = re.search(r"joint (\d+)", str(failed.error))
+            joint_sets = [slice(None)] if found is None else [int(found.group(1)) - 1, slice(None)]
+            cand, pull = [], []
+            for n, f in enumerate(_REPAIR):
+                for rs in ([rows[0]], [rows[-1]], rows):
+                    for js in joint_sets:
+                        c = u.copy()
+                        c[rs, js] *= f
+                        cand.append(c)
+                        pull.append(n)
+            cand_arr = np.stack(cand)
+            totals = total_durations(space, cand_arr)
+            # shortest first; among equal totals (the failing joint not binding) the strongest pull
+            order = np.lexsort((-np.array(pull), np.round(totals / totals.min(), 12)))
+            for c in order[:_REPAIR_TRIES]:
+                try:
+                    _chain_trajectory(points, h, spec, *space.states(cand_arr[c]), cache, only=(i,))
+                except _SegmentFailed:
+                    continue
+                u = cand_arr[c]
+                break
+            else:  # pin the failing joint('s) pass states at rest there and search again
+                space = space.pinned(rows, joint_sets[0])
+                u, _ = optimise_pass_states(space, starts=np.concatenate([u[None] * space.free,
+                                                                          heuristic_starts(space)]))
+    raise LimitViolation(f"no buildable pass states found through the waypoints — limits {spec.limits!r}")
+
+
 def _chain_trajectory(points: FloatArray, h: FloatArray, spec: MotionSpec, vel: FloatArray, acc: FloatArray,
-                      v: FloatArray, a: FloatArray, j: FloatArray
-                      ) -> tuple[PiecewisePolynomial, FloatArray, FloatArray, FloatArray]:
-    """Concatenated trajectory, segment durations (S,), per-joint summed minima, braking flags (S,)."""
+                      cache: dict[bytes, _Segment], *, only: tuple[int, ...] | None = None
+                      ) -> tuple[PiecewisePolynomial, FloatArray, FloatArray, FloatArray] | None:
+    """Concatenated trajectory, segment durations (S,), per-joint summed minima, braking flags (S,).
+
+    ``only``: build (and cache) just these segments and return None.
+
+    Raises
+    ------
+    _SegmentFailed
+        A segment whose profiles cannot be constructed.
+    """
+    v, a, j = profile_limits(spec.limits, "double_s")
     full_v = np.concatenate([spec.v0[None], vel, spec.v1[None]])
     full_a = np.concatenate([spec.a0[None], acc, spec.a1[None]])
     breaks, coeffs, seg_t, brakes = [], [], [], []
     t_min = np.zeros(spec.dof)
     offset = 0.0
-    for i in range(h.shape[0]):  # a loop over segments (W + 1), never over samples
-        plan = plan_state_to_state(h[i], full_v[i], full_a[i], full_v[i + 1], full_a[i + 1], v, -v, a, -a, j,
-                                   limits=spec.limits)
-        pp = plan.trajectory(points[i], full_v[i], full_a[i])
-        b = pp.breaks
-        breaks.append(b[:, :-1] + offset if i < h.shape[0] - 1 else b + offset)
-        coeffs.append(pp.coeffs)
-        offset += plan.duration
-        seg_t.append(plan.duration)
-        brakes.append(bool(np.any(plan.brake_time > 0.0)))
-        t_min += plan.min_durations
+    last = h.shape[0] - 1
+    for i in range(h.shape[0]) if only is None else only:  # a loop over segments (W + 1), never samples
+        state = (full_v[i], full_a[i], full_v[i + 1], full_a[i + 1])
+        key = np.concatenate([[i], *state]).tobytes()
+        if key not in cache:
+            try:
+                plan = plan_state_to_state(h[i], *state, v, -v, a, -a, j, limits=spec.limits)
+            except LimitViolation as e:
+                raise _SegmentFailed(i, e) from None
+            pp = plan.trajectory(points[i], full_v[i], full_a[i])
+            cache[key] = (pp.breaks, pp.coeffs, plan.duration, plan.min_durations,
+                          bool(np.any(plan.brake_time > 0.0)))
+        b, c, t, tm, brk = cache[key]
+        breaks.append(b[:, :-1] + offset if i < last else b + offset)
+        coeffs.append(c)
+        offset += t
+        seg_t.append(t)
+        brakes.append(brk)
+        t_min += tm
+    if only is not None:
+        return None
     traj = PiecewisePolynomial(np.concatenate(breaks, axis=1), np.concatenate(coeffs, axis=1))
     return traj, np.array(seg_t), t_min, np.array(brakes)
 
