@@ -133,8 +133,9 @@ def through_waypoints(
     -----
     Free pass states are optimised by a batched pattern search on the exact total time
     (:mod:`.pass_states`); never slower than stopping at every waypoint. Measured
-    (``bench/waypoints.py``) within about 0.1 % of a far more expensive differential-evolution
-    search on seeded random 7-joint problems.
+    (``bench/waypoints.py``, seeded random 7-joint problems): 0.3–0.5 % above the best of a
+    far more expensive search (differential evolution polished locally, random restarts)
+    on average, 1.2 % at worst.
 
     Examples
     --------
