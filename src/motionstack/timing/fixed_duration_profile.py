@@ -11,7 +11,9 @@ the time-optimal shape and stretches it uniformly in time (``v/k, a/k², j/k³``
 the limits for ``k ≥ 1``) — exact for a target at rest with a start at rest. Otherwise
 ``None`` (the caller raises).
 
-Written in numpy over the candidate grid (one axis at a time; not a hot path).
+:func:`cruise_profile_reference` is the readable numpy version over the candidate grid;
+:func:`cruise_profile` runs the same steps compiled (:mod:`.cruise_kernel`), since an
+online generator re-plans every control cycle.
 """
 
 from __future__ import annotations
@@ -19,8 +21,9 @@ from __future__ import annotations
 import numpy as np
 
 from ..validation import FloatArray
+from .cruise_kernel import cruise_profile_kernel
 
-__all__ = ["cruise_profile", "velocity_change"]
+__all__ = ["cruise_profile", "cruise_profile_reference", "velocity_change"]
 
 _GRID = 257
 _BISECT = 100
@@ -97,7 +100,20 @@ def cruise_profile(pd: float, v0: float, a0: float, vf: float, af: float, durati
     """Seven segments (durations, jerks; shape (7,) each) lasting exactly ``duration``, or None.
 
     The start state must be inside the limits (after any brake) and the target reachable.
+    Compiled (:func:`~.cruise_kernel.cruise_profile_kernel`); the same as
+    :func:`cruise_profile_reference`.
     """
+    t, jk = np.empty(7), np.empty(7)
+    if not cruise_profile_kernel(float(pd), float(v0), float(a0), float(vf), float(af), float(duration),
+                                 float(v_max), float(v_min), float(a_max), float(a_min), float(j), t, jk):
+        return None
+    return t, jk
+
+
+def cruise_profile_reference(pd: float, v0: float, a0: float, vf: float, af: float, duration: float,
+                             v_max: float, v_min: float, a_max: float, a_min: float,
+                             j: float) -> tuple[FloatArray, FloatArray] | None:
+    """The numpy reference of :func:`cruise_profile` (the same steps over arrays)."""
     g = np.linspace(0.0, 1.0, _GRID)[1:] ** 2
     vc = np.unique(np.concatenate([v_min * g[::-1], v_max * g, [v0, vf]]))
     vc = vc[(vc != 0.0) & (vc <= v_max) & (vc >= v_min)]
