@@ -2,12 +2,15 @@
 
 * :func:`point_to_point` — every joint starts and stops together (laws, trapezoidal,
   double-S; phase/time synchronisation); :func:`point_to_point_durations` for batches.
+* :class:`OnlineGenerator` — the next state of a jerk-limited motion every control
+  cycle (:class:`MotionState` in, :class:`OnlineStep` out), re-planned when the target moves.
 * :func:`interpolate` — through via points: ``polynomial``, ``cubic``, ``spline``,
   ``lspb``, ``tvp``, ``353``, ``434``; :func:`min_time_spline` for the fastest spline timing.
 """
 
 from .interpolated import InterpolatedTrajectory
 from .interpolation import METHOD_OPTIONS, METHODS, Method, interpolate
+from .online import MotionState, OnlineGenerator, OnlineStep
 from .point_to_point import LAW_NAMES, PointToPoint, point_to_point
 from .point_to_point_durations import point_to_point_durations
 from .polynomial_fit import COND_WARN, IllConditioned
@@ -21,6 +24,9 @@ __all__ = [
     "METHODS",
     "METHOD_OPTIONS",
     "Method",
+    "MotionState",
+    "OnlineGenerator",
+    "OnlineStep",
     "PointToPoint",
     "TravelTimeResult",
     "interpolate",

@@ -99,6 +99,8 @@ def cruise_profile_kernel(pd: float, v0: float, a0: float, vf: float, af: float,
             lo, hi, glo = vc[i], vc[i + 1], gap[i]
             for _ in range(_BISECT):
                 mid = 0.5 * (lo + hi)
+                if mid == lo or mid == hi:  # converged to adjacent floats: further steps change nothing
+                    break
                 _, tcm = _family(pd, v0, a0, vf, af, mid, a_max, a_min, j, t1, j1, t2, j2)
                 gm = tcm * mid
                 if gm * glo <= 0.0:
