@@ -20,12 +20,15 @@ from dataclasses import dataclass, field
 from typing import Literal
 
 import numpy as np
+from numba import njit
 from numpy.typing import ArrayLike
 
 from ..errors import InvalidInput, LimitViolation
 from ..limits import JointLimits
 from ..timing.piecewise import PiecewisePolynomial
 from ..timing.state_motion import plan_state_to_state
+from ..timing.state_profiles import MAX_PROFILES, WORK_SIZE
+from ..timing.state_sync import axis_solution
 from ..timing.time_optimal_profile import segments_to_coeffs
 from ..validation import (
     FloatArray,
@@ -107,9 +110,17 @@ class MotionState:
 
     def distance(self, other: MotionState) -> float:
         """Largest difference of position, velocity or acceleration over the joints (mixed units)."""
-        diff = np.abs(np.concatenate([self.position - other.position, self.velocity - other.velocity,
-                                      self.acceleration - other.acceleration]))
-        return float(diff.max())
+        return _distance(self.position, self.velocity, self.acceleration, other.position, other.velocity,
+                         other.acceleration)
+
+
+@njit(cache=True, error_model="numpy")
+def _distance(p: FloatArray, v: FloatArray, a: FloatArray, q: FloatArray, w: FloatArray, b: FloatArray) -> float:
+    """max |p − q|, |v − w|, |a − b| (NaN-free inputs)."""
+    m = 0.0
+    for i in range(p.shape[0]):
+        m = max(m, abs(p[i] - q[i]), abs(v[i] - w[i]), abs(a[i] - b[i]))
+    return m
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -211,6 +222,8 @@ class OnlineGenerator:
         self.synchronization = check_choice("synchronization", synchronization, SYNC_CHOICES)
         v, a, j = self.limits.velocity, self.limits.acceleration, self.limits.jerk
         self._lim = (v, -v, a, -a, j)
+        self._work = (np.empty(3), np.empty((MAX_PROFILES, 7)), np.empty((MAX_PROFILES, 7)), np.empty(MAX_PROFILES),
+                      np.empty(5), np.empty(WORK_SIZE))  # the kernel's buffers, reused every plan
         self.replans = 0  # motions planned so far
         self.fallbacks = 0  # plans that could not be synchronised (each joint its own profile)
         self.reset()
@@ -355,14 +368,20 @@ class OnlineGenerator:
         d = np.zeros((self.dof, 9))
         jk = np.zeros((self.dof, 9))
         ends = np.zeros(self.dof)
-        for k in range(self.dof):  # a loop over joints, each planned by the compiled kernel
-            one = [x[k:k + 1] for x in (h, v0, a0, v1, a1, *self._lim)]
-            try:
-                plan = plan_state_to_state(*one)
-            except LimitViolation as exc:
-                raise LimitViolation(f"joint {k + 1}: {str(exc).removeprefix('joint 1: ')} — limits "
-                                     f"{self.limits!r}") from None
-            d[k], jk[k], ends[k] = plan.durations[0], plan.jerk[0], plan.duration
+        v_max, v_min, a_max, a_min, j = self._lim
+        brake, out_t, out_j, out_dir, block, ws = self._work
+        for k in range(self.dof):  # a loop over joints, each solved by the compiled kernel
+            _, best = axis_solution(h[k], v0[k], a0[k], v1[k], a1[k], v_max[k], v_min[k], a_max[k], a_min[k], j[k],
+                                    brake, out_t, out_j, out_dir, block, ws)
+            if best == -1:
+                raise LimitViolation(
+                    f"joint {k + 1}: no jerk-limited profile reaches the target state (v1={float(v1[k])!r}, "
+                    f"a1={float(a1[k])!r}) within the limits — limits {self.limits!r}")
+            if best == -2:  # stays put
+                continue
+            d[k, 0], jk[k, 0], d[k, 1] = brake
+            d[k, 2:], jk[k, 2:] = out_t[best], out_j[best]
+            ends[k] = d[k].sum()
         return d, jk, ends
 
     def _state_at(self, t: float) -> MotionState:
@@ -371,27 +390,44 @@ class OnlineGenerator:
         target = self._target
         if target is None:
             raise InvalidInput("the generator holds no motion: call update() first")
-        rows = np.arange(self.dof)
-        k = np.count_nonzero(self._starts <= t, axis=1) - 1
-        dt = t - self._starts[rows, k]
-        q0, v0, a0, jj = self._q[rows, k], self._v[rows, k], self._a[rows, k], self._j[rows, k]
-        p = q0 + dt * (v0 + dt * (0.5 * a0 + dt * jj / 6.0))
-        v = v0 + dt * (a0 + 0.5 * dt * jj)
-        a = a0 + dt * jj
-        past = t >= self._ends
-        if past.any():
-            de = np.maximum(t - self._ends, 0.0)
-            p = np.where(past, target.position + de * (target.velocity + 0.5 * de * target.acceleration), p)
-            v = np.where(past, target.velocity + de * target.acceleration, v)
-            a = np.where(past, target.acceleration, a)
-        if not (np.isfinite(p).all() and np.isfinite(v).all() and np.isfinite(a).all()):
-            check_finite_result("the online generator's next state", np.concatenate([p, v, a]),
+        out = np.empty((3, self.dof))
+        ok = _evaluate(t, self._starts, self._q, self._v, self._a, self._j, self._ends, target.position,
+                       target.velocity, target.acceleration, out)
+        if not ok:
+            check_finite_result("the online generator's next state", out,
                                 cause=f"the motion to the target overflows — limits {self.limits!r}")
-        return MotionState._trusted(p, v, a)
+        return MotionState._trusted(out[0], out[1], out[2])
 
     def __repr__(self) -> str:
         return (f"OnlineGenerator(dof={self.dof}, period={self.period!r}, replans={self.replans}, "
                 f"duration={self.duration:.6g} s, time={self.time:.6g} s)")
+
+
+@njit(cache=True, error_model="numpy")
+def _evaluate(t: float, starts: FloatArray, q: FloatArray, v: FloatArray, a: FloatArray, jk: FloatArray,
+              ends: FloatArray, tp: FloatArray, tv: FloatArray, ta: FloatArray, out: FloatArray) -> bool:
+    """Position, velocity, acceleration at ``t`` into ``out`` (3, dof); False if not finite.
+
+    Per joint: the last segment starting at or before ``t`` (cubic from its start state
+    and jerk), or past the joint's end the target state at constant acceleration.
+    """
+    ok = True
+    for i in range(starts.shape[0]):
+        if t >= ends[i]:
+            d = t - ends[i]
+            out[0, i] = tp[i] + d * (tv[i] + 0.5 * d * ta[i])
+            out[1, i] = tv[i] + d * ta[i]
+            out[2, i] = ta[i]
+        else:
+            k = 0
+            while k + 1 < starts.shape[1] and starts[i, k + 1] <= t:
+                k += 1
+            d, jj = t - starts[i, k], jk[i, k]
+            out[0, i] = q[i, k] + d * (v[i, k] + d * (0.5 * a[i, k] + d * jj / 6.0))
+            out[1, i] = v[i, k] + d * (a[i, k] + 0.5 * d * jj)
+            out[2, i] = a[i, k] + d * jj
+        ok = ok and np.isfinite(out[0, i]) and np.isfinite(out[1, i]) and np.isfinite(out[2, i])
+    return ok
 
 
 def _as_state(name: str, value: MotionState | ArrayLike, dof: int) -> MotionState:

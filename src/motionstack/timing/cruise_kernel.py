@@ -25,9 +25,13 @@ _BISECT = 100
 
 
 @njit(cache=True, error_model="numpy")
-def _change(v: float, a: float, vt: float, a_max: float, a_min: float, j: float, out_t: FloatArray,
-            out_j: FloatArray, to_state: bool) -> None:
-    """Fastest change (v, a) → (vt, 0) (or (vt, 0) → (v, a) with ``to_state``), into out_t/out_j (3,)."""
+def _change(v: float, a: float, vt: float, a_max: float, a_min: float, j: float,
+            to_state: bool) -> tuple[float, float, float, float]:
+    """Fastest change (v, a) → (vt, 0) (or (vt, 0) → (v, a) with ``to_state``): the three
+    durations and the sign of the first jerk (jerks ``s·j, 0, −s·j``; reversed with ``to_state``).
+
+    Scalars only (no array arguments: passing arrays costs reference counting per call).
+    """
     if to_state:
         a = -a
     up = vt >= v + a * abs(a) / (2.0 * j)
@@ -42,18 +46,15 @@ def _change(v: float, a: float, vt: float, a_max: float, a_min: float, j: float,
         t1, t2, t3 = (ap - aa) / j, 0.0, ap / j
     t1, t2, t3 = max(t1, 0.0), max(t2, 0.0), max(t3, 0.0)
     if to_state:
-        out_t[0], out_t[1], out_t[2] = t3, t2, t1
-        out_j[0], out_j[1], out_j[2] = -s * j, 0.0, s * j
-    else:
-        out_t[0], out_t[1], out_t[2] = t1, t2, t3
-        out_j[0], out_j[1], out_j[2] = s * j, 0.0, -s * j
+        return t3, t2, t1, -s
+    return t1, t2, t3, s
 
 
 @njit(cache=True, error_model="numpy")
-def _travel(t: FloatArray, jk: FloatArray, v: float, a: float) -> float:
+def _travel(ta: float, tb: float, tc: float, ja: float, jc: float, v: float, a: float) -> float:
+    """Distance covered by three segments of jerks ``ja, 0, jc`` from velocity ``v``, acceleration ``a``."""
     p = 0.0
-    for k in range(3):
-        d, jj = t[k], jk[k]
+    for d, jj in ((ta, ja), (tb, 0.0), (tc, jc)):
         p = p + d * (v + d * (0.5 * a + d * jj / 6.0))
         v = v + d * (a + 0.5 * d * jj)
         a = a + d * jj
@@ -62,14 +63,14 @@ def _travel(t: FloatArray, jk: FloatArray, v: float, a: float) -> float:
 
 @njit(cache=True, error_model="numpy")
 def _family(pd: float, v0: float, a0: float, vf: float, af: float, vc: float, a_max: float, a_min: float,
-            j: float, t1: FloatArray, j1: FloatArray, t2: FloatArray, j2: FloatArray) -> tuple[float, float]:
-    """Duration and cruise time of the cruise profile at ``vc`` (segments into t1/j1, t2/j2)."""
-    _change(v0, a0, vc, a_max, a_min, j, t1, j1, False)
-    _change(vf, af, vc, a_max, a_min, j, t2, j2, True)
-    p1 = _travel(t1, j1, v0, a0)
-    p2 = _travel(t2, j2, vc, 0.0)
+            j: float) -> tuple[float, float]:
+    """Duration and cruise time of the cruise profile at cruise velocity ``vc``."""
+    a1, a2, a3, s1 = _change(v0, a0, vc, a_max, a_min, j, False)
+    b1, b2, b3, s2 = _change(vf, af, vc, a_max, a_min, j, True)
+    p1 = _travel(a1, a2, a3, s1 * j, -s1 * j, v0, a0)
+    p2 = _travel(b1, b2, b3, s2 * j, -s2 * j, vc, 0.0)
     tc = (pd - p1 - p2) / vc
-    return t1[0] + t1[1] + t1[2] + (t2[0] + t2[1] + t2[2]) + tc, tc
+    return a1 + a2 + a3 + (b1 + b2 + b3) + tc, tc
 
 
 @njit(cache=True, error_model="numpy")
@@ -77,21 +78,32 @@ def cruise_profile_kernel(pd: float, v0: float, a0: float, vf: float, af: float,
                           v_min: float, a_max: float, a_min: float, j: float, out_t: FloatArray,
                           out_j: FloatArray) -> bool:
     """Seven segments lasting exactly ``duration`` into ``out_t``/``out_j`` (7,); False if none."""
-    t1, j1, t2, j2 = np.empty(3), np.empty(3), np.empty(3), np.empty(3)
     g = np.linspace(0.0, 1.0, _GRID)[1:] ** 2
-    raw = np.empty(2 * g.size + 2)
     n_g = g.size
+    base = np.empty(2 * n_g)  # ascending already: v_min·g from −|v_min| up to 0⁻, then v_max·g
     for i in range(n_g):
-        raw[i] = v_min * g[n_g - 1 - i]
-        raw[n_g + i] = v_max * g[i]
-    raw[2 * n_g], raw[2 * n_g + 1] = v0, vf
-    raw = np.unique(raw)
-    vc = raw[(raw != 0.0) & (raw <= v_max) & (raw >= v_min)]
-    n = vc.size
+        base[i] = v_min * g[n_g - 1 - i]
+        base[n_g + i] = v_max * g[i]
+    extra = (min(v0, vf), max(v0, vf))
+    vc = np.empty(base.size + 2)  # merged in order, each value once, nonzero and within the range
+    n, e, b = 0, 0, 0
+    while b < base.size or e < 2:
+        if e < 2 and (b >= base.size or extra[e] < base[b]):
+            x = extra[e]
+            e += 1
+        else:
+            x = base[b]
+            b += 1
+        if x != 0.0 and x <= v_max and x >= v_min and (n == 0 or x != vc[n - 1]):
+            vc[n] = x
+            n += 1
+    vc = vc[:n]
     gap = np.empty(n)
+    dur = np.empty(n)
+    tcs = np.empty(n)
     for i in range(n):
-        _, tc = _family(pd, v0, a0, vf, af, vc[i], a_max, a_min, j, t1, j1, t2, j2)
-        gap[i] = tc * vc[i]
+        dur[i], tcs[i] = _family(pd, v0, a0, vf, af, vc[i], a_max, a_min, j)
+        gap[i] = tcs[i] * vc[i]
     # the zero-cruise nodes (tc = 0) end the valid stretches of the family
     nodes = []
     for i in range(n - 1):
@@ -101,7 +113,7 @@ def cruise_profile_kernel(pd: float, v0: float, a0: float, vf: float, af: float,
                 mid = 0.5 * (lo + hi)
                 if mid == lo or mid == hi:  # converged to adjacent floats: further steps change nothing
                     break
-                _, tcm = _family(pd, v0, a0, vf, af, mid, a_max, a_min, j, t1, j1, t2, j2)
+                _, tcm = _family(pd, v0, a0, vf, af, mid, a_max, a_min, j)
                 gm = tcm * mid
                 if gm * glo <= 0.0:
                     hi = mid
@@ -109,17 +121,34 @@ def cruise_profile_kernel(pd: float, v0: float, a0: float, vf: float, af: float,
                     lo, glo = mid, gm
             nodes.append(lo)
             nodes.append(hi)
-    if len(nodes):
-        both = np.empty(n + len(nodes))
-        both[:n] = vc
-        for i in range(len(nodes)):
-            both[n + i] = nodes[i]
-        vc = np.unique(both)
-        n = vc.size
-    gd = np.empty(n)
-    for i in range(n):
-        d, tc = _family(pd, v0, a0, vf, af, vc[i], a_max, a_min, j, t1, j1, t2, j2)
-        gd[i] = d - duration if tc >= -1e-12 else np.nan
+    # the grid and the nodes in order, each value once (the grid's values are kept, not
+    # recomputed); the grid is sorted, the few nodes are sorted by insertion, then merged
+    m = len(nodes)
+    nv, nd, nt = np.empty(m), np.empty(m), np.empty(m)
+    for i in range(m):
+        x = nodes[i]
+        d, tc = _family(pd, v0, a0, vf, af, x, a_max, a_min, j)
+        k = i
+        while k > 0 and nv[k - 1] > x:
+            nv[k], nd[k], nt[k] = nv[k - 1], nd[k - 1], nt[k - 1]
+            k -= 1
+        nv[k], nd[k], nt[k] = x, d, tc
+    grid_v = vc
+    vc, gd = np.empty(n + m), np.empty(n + m)
+    c, e, b = 0, 0, 0
+    while b < n or e < m:
+        if e < m and (b >= n or nv[e] < grid_v[b]):
+            x, d, tc = nv[e], nd[e], nt[e]
+            e += 1
+        else:
+            x, d, tc = grid_v[b], dur[b], tcs[b]
+            b += 1
+        if c and x == vc[c - 1]:
+            continue
+        vc[c] = x
+        gd[c] = d - duration if tc >= -1e-12 else np.nan
+        c += 1
+    n = c
     k, best_w = -1, -1.0
     for i in range(n - 1):
         if np.sign(vc[i]) == np.sign(vc[i + 1]) and gd[i] * gd[i + 1] <= 0.0:
@@ -131,7 +160,7 @@ def cruise_profile_kernel(pd: float, v0: float, a0: float, vf: float, af: float,
     lo, hi, glo = vc[k], vc[k + 1], gd[k]
     for _ in range(_BISECT):
         mid = 0.5 * (lo + hi)
-        d, tcm = _family(pd, v0, a0, vf, af, mid, a_max, a_min, j, t1, j1, t2, j2)
+        d, tcm = _family(pd, v0, a0, vf, af, mid, a_max, a_min, j)
         gm = d - duration if tcm >= -1e-12 else np.nan
         if not np.isfinite(gm):
             break
@@ -141,16 +170,19 @@ def cruise_profile_kernel(pd: float, v0: float, a0: float, vf: float, af: float,
             lo, glo = mid, gm
         if hi - lo <= 1e-16 * max(abs(lo), abs(hi)):
             break
-    best_err = np.inf
+    best_err, best_x = np.inf, 0.0
     for x in (lo, hi, 0.5 * (lo + hi)):
-        d, tcx = _family(pd, v0, a0, vf, af, x, a_max, a_min, j, t1, j1, t2, j2)
+        d, tcx = _family(pd, v0, a0, vf, af, x, a_max, a_min, j)
         err = abs(d - duration)
         if tcx >= -1e-12 and err < best_err:
-            best_err = err
-            out_t[0], out_t[1], out_t[2], out_t[3] = t1[0], t1[1], t1[2], tcx
-            out_t[4], out_t[5], out_t[6] = t2[0], t2[1], t2[2]
-            out_j[0], out_j[1], out_j[2], out_j[3] = j1[0], j1[1], j1[2], 0.0
-            out_j[4], out_j[5], out_j[6] = j2[0], j2[1], j2[2]
+            best_err, best_x = err, x
+    if best_err < np.inf:
+        d, tcx = _family(pd, v0, a0, vf, af, best_x, a_max, a_min, j)
+        a1, a2, a3, s1 = _change(v0, a0, best_x, a_max, a_min, j, False)
+        b1, b2, b3, s2 = _change(vf, af, best_x, a_max, a_min, j, True)
+        out_t[0], out_t[1], out_t[2], out_t[3], out_t[4], out_t[5], out_t[6] = a1, a2, a3, tcx, b1, b2, b3
+        out_j[0], out_j[1], out_j[2], out_j[3] = s1 * j, 0.0, -s1 * j, 0.0
+        out_j[4], out_j[5], out_j[6] = s2 * j, 0.0, -s2 * j
     if not best_err <= 1e-9 * max(duration, 1.0) or out_t[3] < -1e-12:
         return False
     out_t[3] = max(out_t[3], 0.0)
