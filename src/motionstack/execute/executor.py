@@ -38,6 +38,7 @@ from ..trajectory import Samples
 from ..validation import FloatArray
 from .cartesian_motion import plan_pose, pose_ramps
 from .collision_watch import CollisionWatch
+from .fly_replan import replan_fly
 from .follow import follow
 from .joint_vias import plan_joint_vias
 from .path_motion import PathMotion, path_waypoints, plan_path_segment
@@ -266,17 +267,33 @@ class _Executor:
             self._event("move_end", self.t, src, target=target_label(move.target))
             self.t_interp = self.t
             return
-        self._place(seg, move.kind, target_label(move.target), fly=move.fly, advance=move.advance)
+        simple = move.kind == "joint" and not move.vias and move.duration is None  # a plain point-to-point
+        self._place(seg, move.kind, target_label(move.target), fly=move.fly, advance=move.advance,
+                    replan=self._joint_limits(move) if simple else None)
 
-    def _place(self, seg: Segment, kind: str, label: str, *, fly: bool, advance: bool) -> None:
-        """Put a planned motion on the program clock (after, or over-flying, the previous one)."""
+    def _place(self, seg: Segment, kind: str, label: str, *, fly: bool, advance: bool,
+               replan: JointLimits | None = None) -> None:
+        """Put a planned motion on the program clock (after, or over-flying, the previous one);
+        ``replan``: the limits of a point-to-point joint motion, which an over-fly may re-plan."""
         src = seg.source
         t0 = self.t
         if self.pending_fly is not None:
             prev = self.pending_fly
             overlap = fly_overlap(prev, seg, self.base_limits, self.fly_extra)
-            t0 = prev.t1 - overlap
-            self._event("fly", prev.t1 - 0.5 * overlap, prev.source, overlap=round(overlap, 6))
+            again = None  # joint → joint: re-plan from the moving state where that is faster
+            if (replan is not None and self.settings.fly_mode == "fastest" and prev.kind == seg.kind == "joint"
+                    and seg.retimed is None and self.segments[-1] is prev):
+                again = replan_fly(prev, seg, overlap, replan, self.fly_extra, micro=self.settings.micro)
+            if again is not None:
+                prev.traj, prev.q_end = again.first, again.q_cut
+                seg.traj, seg.q_start = again.second, again.q_cut
+                t0 = prev.t1
+                self._event("fly", t0 + 0.5 * overlap, prev.source, overlap=round(overlap, 6), method="replan",
+                            saved=round(again.saved, 6))
+            else:
+                t0 = prev.t1 - overlap
+                self._event("fly", prev.t1 - 0.5 * overlap, prev.source, overlap=round(overlap, 6),
+                            method="superpose")
         seg.t0 = t0
         self.segments.append(seg)
         if seg.retimed is not None:

@@ -9,6 +9,7 @@ from ..budget import DEFAULT_MAX_SAMPLES
 from ..errors import InvalidInput
 from ..validation import as_positive_scalar, check_choice
 from .controller import ControllerGains
+from .fly_replan import FLY_MODES, FlyMode
 from .torque_retiming import DYNAMICS_MODES, DynamicsMode
 
 __all__ = [
@@ -79,13 +80,20 @@ class ExecutionSettings:
         checks no torques (they are still computed for the outputs). A robot without a
         dynamic model or torque limits has no torques to retime for: ``'retime'`` then
         acts as ``'check'``.
+    fly_mode : {'fastest', 'superpose'}
+        A ``MOVEFLY`` joint motion followed by a joint motion (:mod:`motionstack.execute.fly_replan`):
+        ``'fastest'`` (default) re-plans the second motion, where the over-fly would
+        start, from the first one's moving state (jerk-limited, state to state) when that
+        ends earlier and holds the limits, else superposes the two; ``'superpose'``
+        always superposes (the displacements add up during the overlap). The ``fly``
+        event's ``method`` says which was used.
 
     Raises
     ------
     InvalidInput
         A non-positive period or limit, ``micro > rate``, a negative ``hand_time``,
         ``gains`` that is not a :class:`ControllerGains`, a sample count that is not
-        a positive integer, or an unknown ``dynamics`` mode.
+        a positive integer, or an unknown ``dynamics`` or ``fly_mode``.
 
     Examples
     --------
@@ -108,6 +116,7 @@ class ExecutionSettings:
     max_total_samples: int | None = None
     chunk_samples: int = 20_000
     dynamics: DynamicsMode = "retime"
+    fly_mode: FlyMode = "fastest"
 
     def __post_init__(self) -> None:
         for name in ("rate", "micro", "linear_speed", "linear_acceleration", "linear_jerk", "angular_speed",
@@ -126,5 +135,6 @@ class ExecutionSettings:
             if isinstance(value, bool) or not isinstance(value, int) or value < 1:
                 raise InvalidInput(f"`{name}` must be a positive integer (samples), got {value!r}")
         check_choice("dynamics", self.dynamics, DYNAMICS_MODES)
+        check_choice("fly_mode", self.fly_mode, FLY_MODES)
         if not isinstance(self.gains, ControllerGains):
             raise InvalidInput(f"`gains` must be a ControllerGains, got {type(self.gains).__name__}")
