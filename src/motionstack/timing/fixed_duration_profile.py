@@ -11,9 +11,10 @@ the time-optimal shape and stretches it uniformly in time (``v/k, a/k², j/k³``
 the limits for ``k ≥ 1``) — exact for a target at rest with a start at rest. Otherwise
 ``None`` (the caller raises).
 
-:func:`cruise_profile_reference` is the readable numpy version over the candidate grid;
-:func:`cruise_profile` runs the same steps compiled (:mod:`.cruise_kernel`), since an
-online generator re-plans every control cycle.
+:func:`cruise_profile_reference` and :func:`scaled_limit_profile_reference` are the
+readable versions; :func:`cruise_profile` and :func:`scaled_limit_profile` run the same
+steps compiled (:mod:`.cruise_kernel`, :mod:`.scaled_limit_kernel`), since an online
+generator re-plans every control cycle.
 """
 
 from __future__ import annotations
@@ -22,8 +23,11 @@ import numpy as np
 
 from ..validation import FloatArray
 from .cruise_kernel import cruise_profile_kernel
+from .scaled_limit_kernel import scaled_limit_kernel
+from .state_profiles import MAX_PROFILES, WORK_SIZE
 
-__all__ = ["cruise_profile", "cruise_profile_reference", "velocity_change"]
+__all__ = ["cruise_profile", "cruise_profile_reference", "scaled_limit_profile", "scaled_limit_profile_reference",
+           "velocity_change"]
 
 _GRID = 257
 _BISECT = 100
@@ -155,9 +159,33 @@ def cruise_profile_reference(pd: float, v0: float, a0: float, vf: float, af: flo
     return t, best[2]
 
 
+def _reduction_grids(af: float, a_max: float, a_min: float) -> tuple[FloatArray, FloatArray]:
+    """The jerk and acceleration reduction factors tried first (48 each, up to 1)."""
+    a_floor = max(abs(af) / a_max if af > 0 else abs(af) / -a_min, 0.0)
+    return np.geomspace(1e-3, 1.0, 48), np.geomspace(max(a_floor, 1e-3) * (1 + 1e-9), 1.0, 48)
+
+
 def scaled_limit_profile(pd: float, v0: float, a0: float, vf: float, af: float, duration: float, v_max: float,
                          v_min: float, a_max: float, a_min: float, j: float) -> tuple[FloatArray, FloatArray] | None:
     """Nine segments (brake + profile; durations, jerks) lasting exactly ``duration``, or None.
+
+    Compiled (:func:`~.scaled_limit_kernel.scaled_limit_kernel`); the same steps as
+    :func:`scaled_limit_profile_reference`.
+    """
+    grid_j, grid_a = _reduction_grids(af, a_max, a_min)
+    seg_t, seg_j = np.empty(9), np.empty(9)
+    if not scaled_limit_kernel(float(pd), float(v0), float(a0), float(vf), float(af), float(duration),
+                               float(v_max), float(v_min), float(a_max), float(a_min), float(j), grid_j, grid_a,
+                               seg_t, seg_j, np.empty(3), np.empty((MAX_PROFILES, 7)), np.empty((MAX_PROFILES, 7)),
+                               np.empty(MAX_PROFILES), np.empty(5), np.empty(WORK_SIZE)):
+        return None
+    return seg_t, seg_j
+
+
+def scaled_limit_profile_reference(pd: float, v0: float, a0: float, vf: float, af: float, duration: float,
+                                   v_max: float, v_min: float, a_max: float, a_min: float,
+                                   j: float) -> tuple[FloatArray, FloatArray] | None:
+    """The reference of :func:`scaled_limit_profile`: the same steps, the loop in Python.
 
     The time-optimal profile under *reduced* limits is a valid profile under the real ones
     (its brake, if any, only moves the state inside them). Its duration grows as the
