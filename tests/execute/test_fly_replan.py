@@ -139,3 +139,32 @@ def test_replan_fly_refuses_a_motion_that_breaks_a_constraint():
     crawl = joint_constraints(JointLimits(velocity=[1e-3]), quantities=("velocity",))
     assert replan_fly(first, second, 0.4, lim, crawl, micro=MICRO) is None  # the extra constraint fails
     assert replan_fly(first, second, 0.0, lim, micro=MICRO) is None  # no over-fly, nothing to re-plan
+
+
+@pytest.mark.parametrize("mode", ["fastest", "superpose"])
+def test_cli_fly_option_reaches_the_event_log(tmp_path, mode):
+    import json
+
+    from typer.testing import CliRunner
+
+    from motionstack.cli import app
+
+    prog = tmp_path / "fly.pdl"
+    prog.write_text("PROGRAM t\nBEGIN\n  MOVE TO JNTP(0, -30, 20, 0, 45, 0)\n"
+                    "  MOVEFLY TO JNTP(30, -20, 10, 10, 50, 5)\n  MOVE TO JNTP(50, -10, 5, 20, 55, 10)\nEND t\n")
+    ev = tmp_path / "events.jsonl"
+    r = CliRunner().invoke(app, ["run", str(prog), "--start", "first", "--no-sim", "--fly", mode, "--events", str(ev)])
+    assert r.exit_code == 0, (r.output, r.exception)
+    (fly,) = [e for e in map(json.loads, ev.read_text().splitlines()) if e["kind"] == "fly"]
+    assert fly["method"] == ("replan" if mode == "fastest" else "superpose")
+
+
+def test_cli_unknown_fly_option_is_an_error(tmp_path, capsys):
+    from motionstack.cli import main
+
+    prog = tmp_path / "p.pdl"
+    prog.write_text("PROGRAM t\nBEGIN\n  MOVE TO JNTP(0, 0, 0, 0, 0, 0)\nEND t\n")
+    with pytest.raises(SystemExit) as info:
+        main(["run", str(prog), "--fly", "blend"])
+    assert info.value.code == 2
+    assert "unknown `--fly` 'blend'; choose one of: fastest, superpose" in capsys.readouterr().err

@@ -39,6 +39,7 @@ __all__ = ["run"]
 
 _CONTROLLERS = ("computed-torque", "pid")
 _DYNAMICS = ("retime", "check", "off")
+_FLY = ("fastest", "superpose")
 PLOT_POINTS = 50_000  # a long run's figure is drawn from at most about this many evenly spaced samples
 
 
@@ -135,6 +136,7 @@ def run(
     controller: Annotated[str, typer.Option("--controller", help="axis controller: computed-torque | pid")] = "computed-torque",
     bandwidth: Annotated[float, typer.Option("--bandwidth", help="controller bandwidth, Hz")] = 10.0,
     dynamics: Annotated[str, typer.Option("--dynamics", help="torque limits: retime (slow a motion down where its torques would exceed them; a 'retime' event says by how much) | check (fail at the first excess) | off (no torque check); without dynamics or torque limits retime acts as check")] = "retime",
+    fly: Annotated[str, typer.Option("--fly", help="MOVEFLY between two joint moves: fastest (re-plan the second from the moving state where that ends earlier and holds the limits, else superpose) | superpose (the displacements add up); the 'fly' event's method says which")] = "fastest",
     max_samples: Annotated[int | None, typer.Option("--max-samples", help="sample budget (default 20,000,000 samples of 1 ms): caps every wait and motion, and the whole run unless it is streamed with --out (then only when given)")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
 ) -> None:
@@ -148,6 +150,7 @@ def run(
         raise InvalidInput(f"program file {str(program)!r} {what}")
     check_choice("--controller", controller, _CONTROLLERS)
     check_choice("--dynamics", dynamics, _DYNAMICS)
+    check_choice("--fly", fly, _FLY)
     found = companion_files(program)
     pos_file = positions if positions is not None else found.positions
     io_file = io if io is not None else found.io
@@ -167,7 +170,7 @@ def run(
     budget = DEFAULT_MAX_SAMPLES if max_samples is None else max_samples
     total = max_samples if max_samples is not None or out is not None else DEFAULT_MAX_SAMPLES
     settings = ExecutionSettings(simulate=not no_sim, gains=gains, max_samples=budget, max_total_samples=total,
-                                 dynamics=dynamics)  # type: ignore[arg-type]
+                                 dynamics=dynamics, fly_mode=fly)  # type: ignore[arg-type]
     arm = load_robot_options(robot, urdf, tip, limits, default="puma560")
     q_start = parse_start(start, arm, deg=deg, mm=mm)
     run_scene = None
