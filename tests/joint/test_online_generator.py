@@ -217,6 +217,11 @@ def test_a_motion_that_cannot_be_synchronised_runs_each_joint_on_its_own(monkeyp
     x, steps = run(otg, START, lambda k: GOAL, cycles_ref)
     assert otg.fallbacks == 1 and not otg.synchronized and steps[-1].reached
     np.testing.assert_allclose(x[1:], ref, rtol=0, atol=RUCKIG_ATOL)
+    # the motion held, as a trajectory: joints that end early go on from their target state (jerk 0)
+    t = np.arange(cycles_ref) * DT
+    s = otg.trajectory.sample(np.minimum(t, otg.duration))
+    np.testing.assert_allclose(s.q, x[:-1, 0], rtol=0, atol=STATE_ATOL)
+    np.testing.assert_allclose(s.qd, x[:-1, 1], rtol=0, atol=STATE_ATOL)
 
 
 # -- bad input ------------------------------------------------------------------------------------

@@ -230,7 +230,6 @@ class OnlineGenerator:
 
     def reset(self) -> None:
         """Forget the current motion: the next :meth:`update` plans from its current state."""
-        self._start: MotionState | None = None
         self._target: MotionState | None = None
         self._predicted: MotionState | None = None
         self._steps = 0
@@ -358,7 +357,7 @@ class OnlineGenerator:
         self._starts = np.concatenate([np.zeros((self.dof, 1)), np.cumsum(d[:, :-1], axis=1)], axis=1)
         self._q, self._v, self._a, self._j, self._d, self._ends = q, v, a, jk, d, ends
         self._duration = float(np.max(ends))
-        self._start, self._target = current, target
+        self._target = target
         self._steps = 0
         self.replans += 1
 
