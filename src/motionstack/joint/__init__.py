@@ -4,12 +4,15 @@
   double-S; phase/time synchronisation); :func:`point_to_point_durations` for batches.
 * :func:`through_waypoints` (or ``point_to_point(..., waypoints=)``) — jerk-limited and
   near time-optimal through intermediate waypoints with free or given pass states.
+* :class:`OnlineGenerator` — the next state of a jerk-limited motion every control
+  cycle (:class:`MotionState` in, :class:`OnlineStep` out), re-planned when the target moves.
 * :func:`interpolate` — through via points: ``polynomial``, ``cubic``, ``spline``,
   ``lspb``, ``tvp``, ``353``, ``434``; :func:`min_time_spline` for the fastest spline timing.
 """
 
 from .interpolated import InterpolatedTrajectory
 from .interpolation import METHOD_OPTIONS, METHODS, Method, interpolate
+from .online import MotionState, OnlineGenerator, OnlineStep
 from .point_to_point import LAW_NAMES, PointToPoint, point_to_point
 from .point_to_point_durations import point_to_point_durations
 from .polynomial_fit import COND_WARN, IllConditioned
@@ -25,6 +28,9 @@ __all__ = [
     "METHODS",
     "METHOD_OPTIONS",
     "Method",
+    "MotionState",
+    "OnlineGenerator",
+    "OnlineStep",
     "PointToPoint",
     "TravelTimeResult",
     "interpolate",
