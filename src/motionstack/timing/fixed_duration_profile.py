@@ -6,15 +6,15 @@ than its own minimum. An axis asked to last ``T`` (not a blocked duration) gets 
 ``vc`` at zero acceleration, a cruise at ``vc``, and the fastest change from ``vc`` to its
 target state. Its duration is continuous in ``vc``; we bracket ``T`` on a grid of ``vc``
 over the velocity range and bisect, taking the solution with the largest ``|vc|`` (the
-least cruise). Where the cruise family cannot last ``T`` exactly, a second family keeps
-the time-optimal shape and stretches it uniformly in time (``v/k, a/k², j/k³`` stay in
-the limits for ``k ≥ 1``) — exact for a target at rest with a start at rest. Otherwise
-``None`` (the caller raises).
+least cruise). Where the cruise family cannot last ``T`` exactly, a second family takes
+the extremal profiles under *reduced* jerk (then acceleration) limits, on every branch of
+extremal durations (:mod:`.scaled_limit_kernel`): they sweep the durations the cruise
+family misses. Otherwise ``None`` (the caller raises).
 
-:func:`cruise_profile_reference` and :func:`scaled_limit_profile_reference` are the
-readable versions; :func:`cruise_profile` and :func:`scaled_limit_profile` run the same
-steps compiled (:mod:`.cruise_kernel`, :mod:`.scaled_limit_kernel`), since an online
-generator re-plans every control cycle.
+:func:`cruise_profile_reference` is the readable version of the cruise family;
+:func:`cruise_profile` and :func:`scaled_limit_profile` run compiled
+(:mod:`.cruise_kernel`, :mod:`.scaled_limit_kernel`), since an online generator
+re-plans every control cycle.
 """
 
 from __future__ import annotations
@@ -26,8 +26,7 @@ from .cruise_kernel import cruise_profile_kernel
 from .scaled_limit_kernel import scaled_limit_kernel
 from .state_profiles import MAX_PROFILES, WORK_SIZE
 
-__all__ = ["cruise_profile", "cruise_profile_reference", "scaled_limit_profile", "scaled_limit_profile_reference",
-           "velocity_change"]
+__all__ = ["cruise_profile", "cruise_profile_reference", "scaled_limit_profile", "velocity_change"]
 
 _GRID = 257
 _BISECT = 100
@@ -170,8 +169,8 @@ def scaled_limit_profile(pd: float, v0: float, a0: float, vf: float, af: float, 
                          v_min: float, a_max: float, a_min: float, j: float) -> tuple[FloatArray, FloatArray] | None:
     """Nine segments (brake + profile; durations, jerks) lasting exactly ``duration``, or None.
 
-    Compiled (:func:`~.scaled_limit_kernel.scaled_limit_kernel`); the same steps as
-    :func:`scaled_limit_profile_reference`.
+    An extremal profile under reduced jerk (then acceleration) limits, on any branch of
+    extremal durations (:func:`~.scaled_limit_kernel.scaled_limit_kernel`, compiled).
     """
     grid_j, grid_a = _reduction_grids(af, a_max, a_min)
     seg_t, seg_j = np.empty(9), np.empty(9)
@@ -181,62 +180,3 @@ def scaled_limit_profile(pd: float, v0: float, a0: float, vf: float, af: float, 
                                np.empty(MAX_PROFILES), np.empty(5), np.empty(WORK_SIZE)):
         return None
     return seg_t, seg_j
-
-
-def scaled_limit_profile_reference(pd: float, v0: float, a0: float, vf: float, af: float, duration: float,
-                                   v_max: float, v_min: float, a_max: float, a_min: float,
-                                   j: float) -> tuple[FloatArray, FloatArray] | None:
-    """The reference of :func:`scaled_limit_profile`: the same steps, the loop in Python.
-
-    The time-optimal profile under *reduced* limits is a valid profile under the real ones
-    (its brake, if any, only moves the state inside them). Its duration grows as the
-    jerk (then the acceleration) limit is reduced; we bracket ``duration`` on a grid of
-    reductions and bisect. Catches the profiles the cruise family misses: acceleration
-    plateaus below the limit, double-hump accelerations.
-    """
-    from .state_profiles import MAX_PROFILES, WORK_SIZE
-    from .state_sync import axis_solution
-
-    brake_out = np.empty(3)
-    out_t = np.empty((MAX_PROFILES, 7))
-    out_j = np.empty((MAX_PROFILES, 7))
-    out_dir = np.empty(MAX_PROFILES)
-    ws = np.empty(WORK_SIZE)
-    block = np.empty(5)
-    a_floor = max(abs(af) / a_max if af > 0 else abs(af) / -a_min, 0.0)
-
-    def solve(s: float, which: str) -> tuple[float, FloatArray, FloatArray] | None:
-        jj = j * s if which == "jerk" else j
-        am, an = (a_max * s, a_min * s) if which == "acceleration" else (a_max, a_min)
-        _, best = axis_solution(pd, v0, a0, vf, af, v_max, v_min, am, an, jj, brake_out, out_t, out_j,
-                                out_dir, block, ws)
-        if best < 0:
-            return None
-        t = np.concatenate([[brake_out[0], brake_out[2]], out_t[best]])
-        jk = np.concatenate([[brake_out[1], 0.0], out_j[best]])
-        return float(block[0]), t, jk
-
-    for which, lo_s in (("jerk", 1e-3), ("acceleration", max(a_floor, 1e-3) * (1 + 1e-9))):
-        grid = np.geomspace(lo_s, 1.0, 48)
-        vals = [solve(float(s), which) for s in grid]
-        g = np.array([np.nan if x is None else x[0] - duration for x in vals])
-        br = np.flatnonzero(g[:-1] * g[1:] <= 0.0)
-        for k in br[::-1]:  # prefer the mildest reduction
-            lo, hi, glo = grid[k], grid[k + 1], g[k]
-            for _ in range(_BISECT):
-                mid = 0.5 * (lo + hi)
-                r = solve(float(mid), which)
-                if r is None:
-                    break
-                gm = r[0] - duration
-                if gm * glo <= 0.0:
-                    hi = mid
-                else:
-                    lo, glo = mid, gm
-                if hi - lo <= 1e-16 * hi:
-                    break
-            for s in (lo, hi):
-                r = solve(float(s), which)
-                if r is not None and abs(r[0] - duration) <= 1e-9 * max(duration, 1.0):
-                    return r[1], r[2]
-    return None
