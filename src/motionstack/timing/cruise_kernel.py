@@ -1,12 +1,12 @@
 """Compiled cruise profile: one axis lasting exactly a given duration (state to state).
 
-The same algorithm, step for step, as the numpy reference
-:func:`~.fixed_duration_profile.cruise_profile_reference` (a grid of cruise velocities,
-the zero-cruise nodes by bisection, then a bisection of the bracket with the largest
-``|vc|``), written on scalars for numba: the reference costs about 80 ms per axis in
-numpy call overhead, this kernel some tens of microseconds — what makes re-planning a
-synchronised motion every control cycle (:class:`motionstack.joint.OnlineGenerator`)
-possible. Tested against the reference in ``tests/timing/test_cruise_kernel.py``.
+The cruise family of :mod:`.fixed_duration_profile`: the fastest velocity change from the
+start state to a cruise velocity ``vc`` at zero acceleration, a cruise, the fastest change
+to the target state. A grid of cruise velocities, the zero-cruise nodes by bisection, then
+a bisection of the bracket with the largest ``|vc|``; on scalars for numba (some tens of
+microseconds per axis, what makes re-planning a synchronised motion every control cycle
+— :class:`motionstack.joint.OnlineGenerator` — possible). ``.py_func`` is the readable
+reference the tests run against the kernel.
 """
 
 from __future__ import annotations
@@ -32,8 +32,9 @@ def _change(v: float, a: float, vt: float, a_max: float, a_min: float, j: float,
 
     Scalars only (no array arguments: passing arrays costs reference counting per call).
     """
-    if to_state:
-        a = -a
+    if to_state:  # the time reversal of (v, −a) → (vt, 0), whose accelerations are negated:
+        a = -a    # bounded by [−a_max, −a_min] (matters for asymmetric limits)
+        a_max, a_min = -a_min, -a_max
     up = vt >= v + a * abs(a) / (2.0 * j)
     s = 1.0 if up else -1.0
     am = a_max if up else -a_min

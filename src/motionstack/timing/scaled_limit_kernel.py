@@ -20,14 +20,13 @@ import numpy as np
 from numba import njit
 
 from ..validation import FloatArray
-from .state_profiles import MAX_PROFILES
+from .state_profiles import MAX_PROFILES, distinct_durations
 from .state_sync import axis_solution
 
 __all__ = ["BRANCHES", "scaled_limit_kernel"]
 
 _BISECT = 100
 BRANCHES = 4  # extremal-duration branches followed (the fastest and three slower ones)
-_SAME = 1e-12  # relative: two profiles whose durations agree this well are one
 
 
 @njit(cache=True, error_model="numpy")
@@ -43,26 +42,10 @@ def _branches(s: float, jerk: bool, pd: float, v0: float, a0: float, vf: float, 
     if best < 0:
         return 0
     tb = brake[0] + brake[2]
-    m = 0
-    for i in range(n):
-        d = tb
-        for k in range(7):
-            d += out_t[i, k]
-        dup = False
-        for q in range(m):
-            if abs(dur[q] - d) <= _SAME * max(d, 1e-3):
-                dup = True
-                break
-        if dup:
-            continue
-        q = m
-        while q > 0 and dur[q - 1] > d:
-            dur[q] = dur[q - 1]
-            idx[q] = idx[q - 1]
-            q -= 1
-        dur[q] = d
-        idx[q] = i
-        m += 1
+    m = distinct_durations(out_t, n, ws)
+    for q in range(m):
+        dur[q] = ws[q] + tb
+        idx[q] = int(ws[MAX_PROFILES + q])
     return m
 
 

@@ -33,7 +33,7 @@ from numba import njit
 from .brake import brake
 from .jerk_roots import quadratic_roots_in, quartic_roots_in
 
-__all__ = ["MAX_PROFILES", "WORK_SIZE", "axis_block", "axis_profiles", "check_profile"]
+__all__ = ["MAX_PROFILES", "WORK_SIZE", "axis_block", "axis_profiles", "check_profile", "distinct_durations"]
 
 MAX_PROFILES = 24
 WORK_SIZE = 2 * MAX_PROFILES  # scratch floats: a trial profile (14), the sorted durations (48)
@@ -313,21 +313,13 @@ def axis_profiles(pd: float, v0: float, a0: float, vf: float, af: float, v_max: 
 
 
 @njit(cache=True, error_model="numpy")
-def axis_block(out_t: np.ndarray, out_dir: np.ndarray, n: int, t_brake: float, block: np.ndarray,
-               ws: np.ndarray) -> int:
-    """Minimum duration and blocked intervals of one axis from its ``n`` valid profiles.
+def distinct_durations(out_t: np.ndarray, n: int, ws: np.ndarray) -> int:
+    """Sort the ``n`` profiles' durations: the distinct ones ascending into ``ws[:m]``, the
+    index of a profile of each into ``ws[MAX_PROFILES + q]``; returns ``m``.
 
-    Writes ``block = [t_min, a_lo, a_hi, b_lo, b_hi]`` (s; durations strictly inside
-    ``(a_lo, a_hi)`` or ``(b_lo, b_hi)`` cannot be lasted; ``inf`` where no interval) and
-    returns the index of the fastest profile (−1 if none is valid). Profiles that agree to
-    rounding count once. ``ws``: scratch space of :data:`WORK_SIZE` floats.
+    Profiles that agree to rounding count once (insertion sort: ``n`` is small; indexing,
+    not views, for speed).
     """
-    for i in range(5):
-        block[i] = np.inf
-    if n == 0:
-        return -1
-    # distinct durations ascending in ws[:MAX_PROFILES], their profile indices after them
-    # (insertion sort: n is small; indexing, not views, for speed)
     off = MAX_PROFILES
     m = 0
     for i in range(n):
@@ -349,6 +341,25 @@ def axis_block(out_t: np.ndarray, out_dir: np.ndarray, n: int, t_brake: float, b
         ws[q] = d
         ws[off + q] = i
         m += 1
+    return m
+
+
+@njit(cache=True, error_model="numpy")
+def axis_block(out_t: np.ndarray, out_dir: np.ndarray, n: int, t_brake: float, block: np.ndarray,
+               ws: np.ndarray) -> int:
+    """Minimum duration and blocked intervals of one axis from its ``n`` valid profiles.
+
+    Writes ``block = [t_min, a_lo, a_hi, b_lo, b_hi]`` (s; durations strictly inside
+    ``(a_lo, a_hi)`` or ``(b_lo, b_hi)`` cannot be lasted; ``inf`` where no interval) and
+    returns the index of the fastest profile (−1 if none is valid). Profiles that agree to
+    rounding count once. ``ws``: scratch space of :data:`WORK_SIZE` floats.
+    """
+    for i in range(5):
+        block[i] = np.inf
+    if n == 0:
+        return -1
+    m = distinct_durations(out_t, n, ws)
+    off = MAX_PROFILES
     best = int(ws[off])
     block[0] = ws[0] + t_brake
     if m == 2:

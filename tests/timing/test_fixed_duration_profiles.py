@@ -1,8 +1,10 @@
-"""The reduced-limit family of fixed-duration profiles (fixed_duration_profile.scaled_limit_profile).
+"""Fixed-duration profiles (fixed_duration_profile): the cruise family and the reduced-limit family.
 
-Each profile it returns must last the asked duration, reach the target state and hold the
-real limits; and it must time the axes the cruise family cannot, including the durations
-just below a blocked interval that only a slower branch of extremal profiles reaches.
+Each profile either returns must last the asked duration, reach the target state and hold
+the real limits (asymmetric ones too); the compiled kernels equal their Python form; and
+the reduced-limit family must time the axes the cruise family cannot, including the
+durations just below a blocked interval that only a slower branch of extremal profiles
+reaches.
 """
 
 from __future__ import annotations
@@ -12,6 +14,7 @@ import pytest
 
 from motionstack import JointLimits
 from motionstack.joint import point_to_point, point_to_point_durations
+from motionstack.timing.cruise_kernel import cruise_profile_kernel
 from motionstack.timing.fixed_duration_profile import cruise_profile, scaled_limit_profile
 from motionstack.timing.state_motion import plan_state_to_state
 
@@ -32,14 +35,32 @@ def _run(seg_t, seg_j, v0, a0):
     return p, v, a, v_ext, a_ext
 
 
+def _run_signed(seg_t, seg_j, v0, a0):
+    """Like :func:`_run`, with the signed extremes (v_lo, v_hi, a_lo, a_hi)."""
+    p, v, a = 0.0, v0, a0
+    ext = [v0, v0, a0, a0]
+    for t, jk in zip(seg_t, seg_j, strict=True):
+        if jk != 0.0 and 0.0 < -a / jk < t:
+            ts = -a / jk
+            vs = v + ts * (a + 0.5 * jk * ts)
+            ext[0], ext[1] = min(ext[0], vs), max(ext[1], vs)
+        p += t * (v + t * (0.5 * a + t * jk / 6.0))
+        v += t * (a + 0.5 * t * jk)
+        a += t * jk
+        ext = [min(ext[0], v), max(ext[1], v), min(ext[2], a), max(ext[3], a)]
+    return p, v, a, ext
+
+
 def _check(args, result):
-    pd, v0, a0, vf, af, duration, v_max, _, a_max, _, j = args
+    pd, v0, a0, vf, af, duration, v_max, v_min, a_max, a_min, j = args
     seg_t, seg_j = result
+    assert np.all(seg_t >= 0.0)
     assert seg_t.sum() == pytest.approx(duration, abs=1e-9)
     assert np.all(np.abs(seg_j) <= j * (1 + 1e-12))
-    p, v, a, v_ext, a_ext = _run(seg_t, seg_j, v0, a0)
+    p, v, a, (v_lo, v_hi, a_lo, a_hi) = _run_signed(seg_t, seg_j, v0, a0)
     assert (p, v, a) == pytest.approx((pd, vf, af), abs=1e-8)
-    assert v_ext <= v_max * (1 + 1e-9) and a_ext <= a_max * (1 + 1e-9)
+    tol = 1e-9
+    assert v_min - tol <= v_lo and v_hi <= v_max + tol and a_min - tol <= a_lo and a_hi <= a_max + tol
 
 
 def _problems(n: int, seed: int):
@@ -77,6 +98,45 @@ BEYOND_CRUISE = [
      0.4411443846952137, 2.991058640634777, -2.991058640634777, 9.121219814312049, -9.121219814312049,
      21.0345570728102),
 ]
+
+
+def _cruise_problems(n: int, seed: int, *, asymmetric: bool = False):
+    rng = np.random.default_rng(seed)
+    for _ in range(n):
+        v_max, a_max, j = rng.uniform(0.5, 3.0), rng.uniform(1.0, 10.0), rng.uniform(10.0, 100.0)
+        v_min, a_min = (-v_max * rng.uniform(0.3, 1.5), -a_max * rng.uniform(0.3, 1.5)) if asymmetric else (-v_max, -a_max)
+        v0 = rng.uniform(0.9 * v_min, 0.9 * v_max)
+        room = min(v_max - v0, v0 - v_min)
+        a0 = rng.uniform(-0.9, 0.9) * min(a_max, -a_min, np.sqrt(2 * j * room))
+        vf = rng.choice([0.0, rng.uniform(0.8 * v_min, 0.8 * v_max)])
+        room = min(v_max - vf, vf - v_min)
+        af = rng.choice([0.0, rng.uniform(-0.5, 0.5) * min(a_max, -a_min, np.sqrt(2 * j * room))])
+        pd = rng.uniform(-2.0, 2.0)
+        duration = rng.uniform(0.2, 4.0)
+        yield pd, v0, a0, vf, af, duration, v_max, v_min, a_max, a_min, j
+
+
+@pytest.mark.parametrize("asymmetric", [False, True])
+def test_cruise_profiles_last_the_duration_within_the_limits(asymmetric):
+    found = 0
+    for args in _cruise_problems(80, 3, asymmetric=asymmetric):
+        result = cruise_profile(*args)
+        if result is not None:
+            found += 1
+            _check(args, result)
+    assert found >= 15  # the set holds solvable problems, not only refusals
+
+
+def test_cruise_kernel_equals_its_python_form():
+    for args in _cruise_problems(15, 4, asymmetric=True):
+        outs = []
+        for fn in (cruise_profile_kernel, cruise_profile_kernel.py_func):
+            t, jk = np.empty(7), np.empty(7)
+            outs.append((fn(*args, t, jk), t, jk))
+        assert outs[0][0] == outs[1][0]
+        if outs[0][0]:
+            np.testing.assert_allclose(outs[0][1], outs[1][1], rtol=0, atol=1e-12)
+            np.testing.assert_array_equal(outs[0][2], outs[1][2])
 
 
 @pytest.mark.parametrize("args", BEYOND_CRUISE)
