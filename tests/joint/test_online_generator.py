@@ -271,3 +271,22 @@ def test_target_outside_the_position_range_names_the_joint():
 def test_bad_motion_states_are_refused(kwargs, fragment):
     with pytest.raises(InvalidInput, match=fragment):
         MotionState(**kwargs)
+
+
+def test_asymmetric_limits_hold_side_by_side_and_reach_in_the_offline_time():
+    """Signed bounds: each side held at every cycle (the slow side is used, not only the
+    symmetric bound inside), and a fixed target reached in the offline motion's time."""
+    lim = JointLimits(velocity_min=[-0.5, -2.0, -1.0], velocity_max=[2.0, 1.0, 3.0],
+                      acceleration_min=[-5.0, -2.0, -8.0], acceleration_max=[2.0, 4.0, 3.0], jerk=J)
+    goal = MotionState(np.array([1.0, -0.8, 0.6]))
+    otg = OnlineGenerator(3, lim, period=DT)
+    x, steps = run(otg, MotionState(np.zeros(3)), lambda k: goal, 3000)
+    lo = np.stack([lim.velocity_min, lim.acceleration_min])
+    hi = np.stack([lim.velocity_max, lim.acceleration_max])
+    assert np.all(x[:, 1:] >= lo * (1 + LIMIT_RTOL)) and np.all(x[:, 1:] <= hi * (1 + LIMIT_RTOL))
+    assert np.max(x[:, 1, 0]) > lim.velocity[0] * 1.5  # joint 1 rises faster than its symmetric bound allows
+    offline = point_to_point(np.zeros(3), goal.position, limits=lim)
+    assert otg.duration == pytest.approx(offline.duration, abs=DURATION_ATOL)
+    first = next(k for k, s in enumerate(steps) if s.reached)
+    assert first == int(np.ceil(offline.duration / DT - 1e-9)) - 1
+    np.testing.assert_allclose(x[first + 1, 0], goal.position, atol=1e-12)

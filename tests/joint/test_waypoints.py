@@ -222,3 +222,21 @@ def test_seeded_random_problems_hold_everything():
         stop = through_waypoints(pts[0], pts[1:-1], pts[-1], limits=lim, pass_velocities=z, pass_accelerations=z)
         assert m.duration <= stop.duration * (1 + 1e-12)
         assert np.all(np.isfinite(s.q))
+
+
+def test_asymmetric_limits_plan_with_the_signed_bounds():
+    """Signed bounds: each side held at every 1 ms sample and exactly, and faster than the
+    symmetric bound inside them (the segments plan with the signed bounds)."""
+    lim = JointLimits(velocity_min=[-0.5, -2.0], velocity_max=[2.0, 2.0], acceleration_min=[-5.0, -5.0],
+                      acceleration_max=[2.0, 5.0], jerk=[50.0, 50.0])
+    wps = [[0.8, 0.9], [1.5, 0.2]]
+    m = point_to_point([0.0, 0.5], [2.0, -1.0], limits=lim, waypoints=wps)
+    s = m.sample(np.arange(0.0, m.duration, DT))
+    for x, lo, hi in ((s.qd, lim.velocity_min, lim.velocity_max), (s.qdd, lim.acceleration_min, lim.acceleration_max)):
+        assert np.all(x >= lo * (1 + LIMIT_RTOL)) and np.all(x <= hi * (1 + LIMIT_RTOL))
+    for order, lo, hi in ((1, lim.velocity_min, lim.velocity_max), (2, lim.acceleration_min, lim.acceleration_max)):
+        e = m.extrema(order)
+        assert np.all(e.low >= lo * (1 + LIMIT_RTOL)) and np.all(e.high <= hi * (1 + LIMIT_RTOL))
+    inside = JointLimits(velocity=lim.velocity, acceleration=lim.acceleration, jerk=lim.jerk)
+    assert m.duration < 0.8 * point_to_point([0.0, 0.5], [2.0, -1.0], limits=inside, waypoints=wps).duration
+    np.testing.assert_allclose(m.sample(m.waypoint_times).q, wps, atol=1e-12)

@@ -220,8 +220,8 @@ class OnlineGenerator:
         self.period = as_positive_scalar("period", period)
         self.tolerance = as_positive_scalar("tolerance", tolerance)
         self.synchronization = check_choice("synchronization", synchronization, SYNC_CHOICES)
-        v, a, j = self.limits.velocity, self.limits.acceleration, self.limits.jerk
-        self._lim = (v, -v, a, -a, j)
+        lim = self.limits
+        self._lim = (lim.velocity_max, lim.velocity_min, lim.acceleration_max, lim.acceleration_min, lim.jerk)
         self._work = (np.empty(3), np.empty((MAX_PROFILES, 7)), np.empty((MAX_PROFILES, 7)), np.empty(MAX_PROFILES),
                       np.empty(5), np.empty(WORK_SIZE))  # the kernel's buffers, reused every plan
         self.replans = 0  # motions planned so far
@@ -313,14 +313,16 @@ class OnlineGenerator:
 
     def _check_target(self, target: MotionState) -> None:
         lim = self.limits
-        for name, value, bound in (("velocity", target.velocity, lim.velocity),
-                                   ("acceleration", target.acceleration, lim.acceleration)):
-            bad = np.flatnonzero(np.abs(value) > bound * (1 + _LIMIT_RTOL))
+        for name, value, lo, hi in (("velocity", target.velocity, lim.velocity_min, lim.velocity_max),
+                                    ("acceleration", target.acceleration, lim.acceleration_min,
+                                     lim.acceleration_max)):
+            bad = np.flatnonzero((value > hi * (1 + _LIMIT_RTOL)) | (value < lo * (1 + _LIMIT_RTOL)))
             if bad.size:
                 i = int(bad[0])
+                bound = hi[i] if value[i] > 0 else lo[i]
                 raise LimitViolation(
                     f"`target.{name}` of joint {i + 1} = {float(value[i])!r} exceeds its limit "
-                    f"{float(bound[i])!r} — hint: a target state must lie within the limits")
+                    f"{float(bound)!r} — hint: a target state must lie within the limits")
         inside = lim.within_position(target.position)
         if not np.all(inside):
             i = int(np.flatnonzero(~inside)[0])

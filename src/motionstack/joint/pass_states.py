@@ -47,11 +47,15 @@ class PassStateSpace:
     vel_given, acc_given : ndarray, shape (W, dof)
         Given pass velocities (rad/s) and accelerations (rad/s²); NaN where free.
     v, a, j : ndarray, shape (dof,)
-        Velocity, acceleration and jerk limits.
+        Velocity, acceleration and jerk limits (symmetric: the pass states stay within ±v, ±a).
+    signed : tuple of ndarray, optional
+        ``(v_max, v_min, a_max, a_min, j)`` the segments are planned with (asymmetric
+        limits); default the symmetric ones.
     """
 
     def __init__(self, h: FloatArray, start: tuple[FloatArray, FloatArray], end: tuple[FloatArray, FloatArray],
-                 vel_given: FloatArray, acc_given: FloatArray, v: FloatArray, a: FloatArray, j: FloatArray) -> None:
+                 vel_given: FloatArray, acc_given: FloatArray, v: FloatArray, a: FloatArray, j: FloatArray,
+                 signed: tuple[FloatArray, ...] | None = None) -> None:
         self.h = np.ascontiguousarray(h, dtype=np.float64)
         self.start, self.end = start, end
         self.v, self.a, self.j = v, a, j
@@ -61,6 +65,9 @@ class PassStateSpace:
         v_known = np.where(np.isnan(vel_given), 0.0, np.abs(vel_given))
         self.acc_cap = np.minimum(w_cap, np.sqrt(2.0 * j * np.maximum(v - v_known, 0.0))) * (1.0 - _EDGE)
         self.lims = [np.ascontiguousarray(x, dtype=np.float64) for x in (v, -v, a, -a, j)]
+        if signed is not None:  # the segments plan with the signed bounds; pass states stay inside ±v, ±a
+            self.lims = [np.ascontiguousarray(x, dtype=np.float64) for x in signed]
+        self.signed = signed
 
     def pinned(self, rows: list[int], joints: int | slice) -> PassStateSpace:
         """The same space with the free pass states of waypoint ``rows``, ``joints`` fixed at rest."""
@@ -68,7 +75,7 @@ class PassStateSpace:
         for given in (vel, acc):
             block = given[rows, joints]
             given[rows, joints] = np.where(np.isnan(block), 0.0, block)
-        return PassStateSpace(self.h, self.start, self.end, vel, acc, self.v, self.a, self.j)
+        return PassStateSpace(self.h, self.start, self.end, vel, acc, self.v, self.a, self.j, self.signed)
 
     @property
     def shape(self) -> tuple[int, int, int]:

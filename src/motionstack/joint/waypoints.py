@@ -24,7 +24,7 @@ from ..errors import InvalidInput, LimitViolation
 from ..limits import JointLimits
 from ..timing.axis_motion import MotionSpec, SynchronizedMotion, motion_spec, verify_motion
 from ..timing.piecewise import PiecewisePolynomial
-from ..timing.profile_synchronization import profile_limits
+from ..timing.profile_synchronization import profile_limits, signed_profile_limits
 from ..timing.state_motion import plan_state_to_state
 from ..validation import FloatArray, as_float_array
 from .pass_states import PassStateSpace, heuristic_starts, optimise_pass_states, total_durations
@@ -178,7 +178,8 @@ def waypoint_motion(spec: MotionSpec, waypoints: ArrayLike, pass_velocities: Arr
     points = np.concatenate([spec.q0[None], wp, spec.q1[None]])
     h = np.diff(points, axis=0)
     h = np.where(np.abs(h) < 1e-14, 0.0, h)
-    space = PassStateSpace(h, (spec.v0, spec.a0), (spec.v1, spec.a1), vel_given, acc_given, v, a, j)
+    space = PassStateSpace(h, (spec.v0, spec.a0), (spec.v1, spec.a1), vel_given, acc_given, v, a, j,
+                           signed_profile_limits(limits, "double_s"))
     u, _ = optimise_pass_states(space)
     cache: dict[bytes, _Segment] = {}
     for scale in (1.0, *_POSITION_FALLBACK):
@@ -328,7 +329,7 @@ def _chain_trajectory(points: FloatArray, h: FloatArray, spec: MotionSpec, vel: 
     _SegmentFailed
         A segment whose profiles cannot be constructed.
     """
-    v, a, j = profile_limits(spec.limits, "double_s")
+    signed = signed_profile_limits(spec.limits, "double_s")
     full_v = np.concatenate([spec.v0[None], vel, spec.v1[None]])
     full_a = np.concatenate([spec.a0[None], acc, spec.a1[None]])
     breaks, coeffs, seg_t, brakes = [], [], [], []
@@ -340,7 +341,7 @@ def _chain_trajectory(points: FloatArray, h: FloatArray, spec: MotionSpec, vel: 
         key = np.concatenate([[i], *state]).tobytes()
         if key not in cache:
             try:
-                plan = plan_state_to_state(h[i], *state, v, -v, a, -a, j, limits=spec.limits)
+                plan = plan_state_to_state(h[i], *state, *signed, limits=spec.limits)
             except LimitViolation as e:
                 raise _SegmentFailed(i, e) from None
             pp = plan.trajectory(points[i], full_v[i], full_a[i])
