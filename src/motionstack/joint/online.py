@@ -319,10 +319,13 @@ class OnlineGenerator:
             bad = np.flatnonzero((value > hi * (1 + _LIMIT_RTOL)) | (value < lo * (1 + _LIMIT_RTOL)))
             if bad.size:
                 i = int(bad[0])
-                bound = hi[i] if value[i] > 0 else lo[i]
+                if lim.asymmetric(name):
+                    side = f"above its maximum {float(hi[i])!r}" if value[i] > 0 else f"below its minimum {float(lo[i])!r}"
+                    raise LimitViolation(f"`target.{name}` of joint {i + 1} = {float(value[i])!r} is {side} — "
+                                         "hint: a target state must lie within the limits")
                 raise LimitViolation(
                     f"`target.{name}` of joint {i + 1} = {float(value[i])!r} exceeds its limit "
-                    f"{float(bound)!r} — hint: a target state must lie within the limits")
+                    f"{float(hi[i])!r} — hint: a target state must lie within the limits")
         inside = lim.within_position(target.position)
         if not np.all(inside):
             i = int(np.flatnonzero(~inside)[0])
