@@ -8,10 +8,12 @@ branches meet and vanish — so together they sweep the durations that the cruis
 (:mod:`.cruise_kernel`) misses: acceleration plateaus below the limit, double-hump
 accelerations, and the durations just below a blocked interval.
 
-We tabulate the sorted distinct extremal durations on a grid of reductions (mildest
-first), bracket ``duration`` on each branch and bisect. A branch that vanishes counts as
-``+inf`` for the fastest and ``−inf`` for the others (its neighbour's side), so the
-bisection also runs up to a fold; a result is kept only if it lasts the duration.
+We walk a grid of reductions from the mildest, with the sorted distinct extremal durations
+at each, and bracket ``duration`` on a branch: regula falsi where the same branches are
+present at both ends of the bracket, bisection where some appear or vanish (a vanished
+branch counts as ``+inf`` for the fastest and ``−inf`` for the others, its neighbour's
+side, so such a bracket may also end at a fold). A result is kept only if it lasts the
+duration (to 1e-12 s per second of it).
 """
 
 from __future__ import annotations
@@ -58,6 +60,60 @@ def _gap(r: int, m: int, dur: FloatArray, duration: float) -> float:
 
 
 @njit(cache=True, error_model="numpy")
+def _solve_branch(lo: float, hi: float, glo: float, ghi: float, m_lo: int, m_hi: int, r: int, jerk: bool,
+                  pd: float, v0: float, a0: float, vf: float, af: float, duration: float, v_max: float, v_min: float,
+                  a_max: float, a_min: float, j: float, seg_t: FloatArray, seg_j: FloatArray, brake: FloatArray,
+                  out_t: FloatArray, out_j: FloatArray, out_dir: FloatArray, block: FloatArray, ws: FloatArray,
+                  dur: FloatArray, idx: np.ndarray) -> bool:
+    """Find the reduction in ``[lo, hi]`` (gaps ``glo``, ``ghi`` of opposite signs) at which
+    branch ``r`` lasts ``duration``; write the nine segments and return True if found (False:
+    the bracket ended at a fold).
+
+    ``m_lo``/``m_hi``: the number of branches at the ends. While they differ (a fold or a
+    branch's birth inside), bisection, which may close in on the fold (then stopped early);
+    once the same branches are at both ends, Illinois regula falsi, a few steps, since a
+    branch's duration is smooth in the reduction.
+    """
+    tol = 1e-12 * max(duration, 1.0)
+    side = 0
+    for _ in range(_BISECT):
+        smooth = m_lo == m_hi
+        mid = 0.5 * (lo + hi)
+        if smooth and ghi != glo:
+            mid = (lo * ghi - hi * glo) / (ghi - glo)
+            if not lo < mid < hi:
+                mid = 0.5 * (lo + hi)
+        m = _branches(mid, jerk, pd, v0, a0, vf, af, v_max, v_min, a_max, a_min, j, brake, out_t, out_j, out_dir,
+                      block, ws, dur, idx)
+        gm = _gap(r, m, dur, duration)
+        if r < m and abs(gm) <= tol:
+            best = idx[r]
+            seg_t[0], seg_t[1] = brake[0], brake[2]
+            seg_j[0], seg_j[1] = brake[1], 0.0
+            for q in range(7):
+                seg_t[2 + q] = out_t[best, q]
+                seg_j[2 + q] = out_j[best, q]
+            return True
+        if smooth and r >= m:
+            return False  # a branch vanished inside: not the bracket it looked like
+        if gm * glo <= 0.0:
+            hi, ghi, m_hi = mid, gm, m
+            if side == -1 and smooth:
+                glo *= 0.5  # Illinois: halve the stale end's weight
+            side = -1
+        else:
+            lo, glo, m_lo = mid, gm, m
+            if side == 1 and smooth:
+                ghi *= 0.5
+            side = 1
+        if hi - lo <= 1e-16 * hi:
+            break
+        if m_lo != m_hi and hi - lo <= 1e-7 * hi and not abs(gm) <= 1e-6 * max(duration, 1.0):
+            break  # closing in on a fold, not a root
+    return False
+
+
+@njit(cache=True, error_model="numpy")
 def scaled_limit_kernel(pd: float, v0: float, a0: float, vf: float, af: float, duration: float, v_max: float,
                         v_min: float, a_max: float, a_min: float, j: float, grid_jerk: FloatArray,
                         grid_acc: FloatArray, seg_t: FloatArray, seg_j: FloatArray, brake: FloatArray,
@@ -65,9 +121,12 @@ def scaled_limit_kernel(pd: float, v0: float, a0: float, vf: float, af: float, d
                         ws: FloatArray) -> bool:
     """Nine segments (brake + profile) lasting exactly ``duration`` into ``seg_t``/``seg_j``; False if none.
 
-    ``grid_jerk``/``grid_acc``: the reduction factors tried (ascending, ending at 1).
+    ``grid_jerk``/``grid_acc``: the reduction factors tried (ascending, ending at 1). The
+    grid is walked from the mildest reduction and each bracket solved as it appears:
+    regula falsi where the same branches are at both ends, else bisection (a vanished
+    branch counts +inf for the fastest, −inf for the others), stopped early when it closes
+    in on a fold rather than a root.
     """
-    tol = 1e-9 * max(duration, 1.0)
     dur = np.empty(MAX_PROFILES)
     idx = np.empty(MAX_PROFILES, dtype=np.int64)
     for which in range(2):
@@ -75,37 +134,21 @@ def scaled_limit_kernel(pd: float, v0: float, a0: float, vf: float, af: float, d
         grid = grid_jerk if jerk else grid_acc
         n = grid.size
         g = np.empty((n, BRANCHES))
-        for i in range(n):
+        count = np.empty(n, dtype=np.int64)
+        for i in range(n - 1, -1, -1):
             m = _branches(grid[i], jerk, pd, v0, a0, vf, af, v_max, v_min, a_max, a_min, j, brake, out_t, out_j,
                           out_dir, block, ws, dur, idx)
+            count[i] = m
             for r in range(BRANCHES):
                 g[i, r] = _gap(r, m, dur, duration)
-        for k in range(n - 2, -1, -1):  # prefer the mildest reduction
-            for r in range(BRANCHES):
-                a, b = g[k, r], g[k + 1, r]
-                if not (a * b <= 0.0) or (np.isinf(a) and np.isinf(b)):
-                    continue
-                lo, hi, glo = grid[k], grid[k + 1], a
-                for _ in range(_BISECT):
-                    mid = 0.5 * (lo + hi)
-                    m = _branches(mid, jerk, pd, v0, a0, vf, af, v_max, v_min, a_max, a_min, j, brake, out_t,
-                                  out_j, out_dir, block, ws, dur, idx)
-                    gm = _gap(r, m, dur, duration)
-                    if gm * glo <= 0.0:
-                        hi = mid
-                    else:
-                        lo, glo = mid, gm
-                    if hi - lo <= 1e-16 * hi:
-                        break
-                for s in (lo, hi):
-                    m = _branches(s, jerk, pd, v0, a0, vf, af, v_max, v_min, a_max, a_min, j, brake, out_t,
-                                  out_j, out_dir, block, ws, dur, idx)
-                    if r < m and abs(dur[r] - duration) <= tol:
-                        best = idx[r]
-                        seg_t[0], seg_t[1] = brake[0], brake[2]
-                        seg_j[0], seg_j[1] = brake[1], 0.0
-                        for q in range(7):
-                            seg_t[2 + q] = out_t[best, q]
-                            seg_j[2 + q] = out_j[best, q]
-                        return True
+            if i == n - 1:
+                continue
+            smooth = count[i] == count[i + 1]
+            for q in range(BRANCHES):
+                r = q if smooth else (q + 1) % BRANCHES  # a fold: the slower branches' side first
+                a, b = g[i, r], g[i + 1, r]
+                if a * b <= 0.0 and not (np.isinf(a) and np.isinf(b)) and _solve_branch(
+                        grid[i], grid[i + 1], a, b, count[i], count[i + 1], r, jerk, pd, v0, a0, vf, af, duration,
+                        v_max, v_min, a_max, a_min, j, seg_t, seg_j, brake, out_t, out_j, out_dir, block, ws, dur, idx):
+                    return True
     return False
