@@ -12,6 +12,7 @@ import numpy as np
 
 from ..errors import LimitViolation
 from ..timing.axis_motion import MotionSpec, SynchronizedMotion, check_given_duration, verify_motion
+from ..timing.position_limited import keep_in_range
 from ..timing.profile_synchronization import profile_limits
 from ..timing.state_motion import plan_state_to_state
 
@@ -32,6 +33,8 @@ def state_to_state_motion(spec: MotionSpec) -> SynchronizedMotion:
     v, a, j = profile_limits(limits, "double_s")
     plan = plan_state_to_state(spec.h, spec.v0, spec.a0, spec.v1, spec.a1, v, -v, a, -a, j,
                                duration=spec.duration, limits=limits)
+    plan = keep_in_range(plan, spec.q0, spec.h, spec.v0, spec.a0, spec.v1, spec.a1, v, -v, a, -a, j, limits=limits,
+                         duration=spec.duration)  # position limits planned, not just checked
     if spec.duration is not None:
         check_given_duration(spec.duration, float(np.max(plan.min_durations)))
         if plan.duration > spec.duration * (1 + 1e-12):
