@@ -28,10 +28,11 @@ from numba import njit
 from .state_profiles import MAX_PROFILES, WORK_SIZE
 from .state_sync import axis_solution
 
-__all__ = ["LEG", "TOUCH_GRID", "best_touch", "excursion", "leg", "touch"]
+__all__ = ["LEG", "SAME_STATE", "TOUCH_GRID", "best_touch", "end_state", "excursion", "leg", "touch"]
 
 LEG = 9  # segments of one leg: two brake segments and seven profile segments
 TOUCH_GRID = 49  # touch accelerations scanned before the golden-section refinement
+SAME_STATE = 1e-13  # a leg ending this close to the touch state (rad, rad/s, rad/s²) may continue from it exactly
 _GOLDEN = 0.6180339887498949
 _REFINE = 90  # golden-section steps: the bracket shrinks to 1e-19 of the grid step
 
@@ -119,6 +120,20 @@ def leg(pd: float, v0: float, a0: float, vf: float, af: float, v_max: float, v_m
 
 
 @njit(cache=True, error_model="numpy")
+def end_state(v0: float, a0: float, t: np.ndarray, jk: np.ndarray) -> tuple[float, float, float]:
+    """Position (relative), velocity and acceleration after the segments ``t``/``jk``."""
+    p = 0.0
+    v = v0
+    a = a0
+    for i in range(t.shape[0]):
+        ti = t[i]
+        p += ti * (v + ti * (0.5 * a + ti * jk[i] / 6.0))
+        v += ti * (a + 0.5 * ti * jk[i])
+        a += ti * jk[i]
+    return p, v, a
+
+
+@njit(cache=True, error_model="numpy")
 def touch(side: float, a_c: float, p0: float, pf: float, v0: float, a0: float, vf: float, af: float,
           v_max: float, v_min: float, a_max: float, a_min: float, j: float, p_min: float, p_max: float,
           tol: float, seg: np.ndarray, jerk: np.ndarray, brake_out: np.ndarray, out_t: np.ndarray,
@@ -126,16 +141,30 @@ def touch(side: float, a_c: float, p0: float, pf: float, v0: float, a0: float, v
     """Duration (s) of the fastest two-leg motion through the touch state ``(p_end, 0, a_c)``.
 
     ``side`` +1 touches ``p_max``, −1 touches ``p_min``; each leg is the fastest valid
-    profile that stays in ``[p_min − tol, p_max + tol]``. Writes 2·:data:`LEG` segments into
-    ``seg``/``jerk``; returns ``inf`` when a leg has none.
+    profile that stays in ``[p_min − tol, p_max + tol]``. The second leg starts from the
+    state the first one really ends in (its rounding is not carried to the target).
+    Writes 2·:data:`LEG` segments into ``seg``/``jerk``; returns ``inf`` when a leg has none.
     """
     pc = p_max if side > 0 else p_min
     d1 = leg(pc - p0, v0, a0, 0.0, a_c, v_max, v_min, a_max, a_min, j, p_min - p0 - tol, p_max - p0 + tol,
              seg[:LEG], jerk[:LEG], brake_out, out_t, out_j, out_dir, block, ws)
     if not d1 < np.inf:
         return np.inf
-    d2 = leg(pf - pc, 0.0, a_c, vf, af, v_max, v_min, a_max, a_min, j, p_min - pc - tol, p_max - pc + tol,
+    p1, v1, a1 = end_state(v0, a0, seg[:LEG], jerk[:LEG])
+    p1 += p0
+    d2 = leg(pf - p1, v1, a1, vf, af, v_max, v_min, a_max, a_min, j, p_min - p1 - tol, p_max - p1 + tol,
              seg[LEG:], jerk[LEG:], brake_out, out_t, out_j, out_dir, block, ws)
+    if abs(p1 - pc) <= SAME_STATE * (1.0 + abs(pc)) and abs(v1) <= SAME_STATE and abs(a1 - a_c) <= SAME_STATE * (
+            1.0 + abs(a_c)):
+        # the solver can lose a profile for a start a rounding off the exact touch state: try that too
+        s2 = np.empty(LEG)
+        j2 = np.empty(LEG)
+        d2n = leg(pf - pc, 0.0, a_c, vf, af, v_max, v_min, a_max, a_min, j, p_min - pc - tol, p_max - pc + tol,
+                  s2, j2, brake_out, out_t, out_j, out_dir, block, ws)
+        if d2n < d2:
+            d2 = d2n
+            seg[LEG:] = s2
+            jerk[LEG:] = j2
     return d1 + d2
 
 

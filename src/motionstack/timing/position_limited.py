@@ -41,7 +41,7 @@ from ..errors import LimitViolation
 from ..limits import JointLimits
 from ..validation import FloatArray
 from .fixed_duration_profile import cruise_profile, scaled_limit_profile, velocity_change
-from .position_excursion import LEG, best_touch, excursion, leg
+from .position_excursion import LEG, SAME_STATE, best_touch, end_state, excursion, leg
 from .state_motion import StatePlan
 from .state_profiles import MAX_PROFILES, WORK_SIZE
 from .state_sync import axis_solution, sync_duration
@@ -50,6 +50,7 @@ __all__ = ["BISECT", "brake_reach", "keep_in_range", "limited_optimum", "positio
 
 BISECT = 24  # bisection steps on a duration a stretched joint cannot last (relative 1e-7 of the scan step)
 _SAME_T = 1e-12  # relative: a profile of "the" duration
+_FIXED_T = 1e-9  # relative: how exactly a fixed-duration family lasts its duration (as cruise_profile)
 _SCAN = 1e-4  # first relative step of the duration scan (doubling)
 _ATTEMPTS = 40
 
@@ -276,29 +277,56 @@ class _Stretch:
         if opt is not None and big_t > opt[0] and not math.isnan(opt[3]):
             seg, jerk = opt[1], opt[2]
             t1 = float(seg[:LEG].sum())
-            pc = ax.p_max if _touches_max(ax, seg, jerk) else ax.p_min
-            second = _cruise_leg(ax, pc, 0.0, opt[3], ax.pf, ax.vf, ax.af, big_t - t1)
+            p1, v1, a1 = end_state(ax.v0, ax.a0, seg[:LEG], jerk[:LEG])
+            pc = ax.p_max if abs(ax.p0 + p1 - ax.p_max) <= abs(ax.p0 + p1 - ax.p_min) else ax.p_min
+            second = _cruise_leg(ax, ax.p0 + p1, v1, a1, ax.pf, ax.vf, ax.af, big_t - t1)
             if second is not None:
                 return _two_legs((seg[:LEG], jerk[:LEG]), second)
-            first = _cruise_leg(ax, ax.p0, ax.v0, ax.a0, pc, 0.0, opt[3], big_t - float(seg[LEG:].sum()))
-            if first is not None and seg[0] == 0.0 and seg[1] == 0.0:  # the cruise family starts unbraked
-                return _two_legs(first, (seg[LEG:], jerk[LEG:]))
-        for d, s1, j1, s2, j2 in self.rests():
-            if d <= big_t:
-                s2 = s2.copy()
-                s2[0] += big_t - d  # dwell at rest: the second leg starts with a jerk-free wait
+            first = None
+            if seg[0] == 0.0 and seg[1] == 0.0:  # the cruise family starts unbraked
+                first = _cruise_leg(ax, ax.p0, ax.v0, ax.a0, pc, 0.0, opt[3], big_t - float(seg[LEG:].sum()))
+            if first is not None:
+                got = self._then(first, big_t, (pc, opt[3], seg[LEG:], jerk[LEG:]))
+                if got is not None:
+                    return got
+        for d, s1, j1, _, _ in self.rests():
+            if d > big_t:
+                continue
+            wait = big_t - d  # dwell at rest, then the second leg from where the first really ends
+            p, v, a = end_state(ax.v0, ax.a0, s1, j1)
+            p, v = p + wait * (v + 0.5 * a * wait), v + a * wait
+            d2, s2, j2 = ax.leg(ax.p0 + p, v, a, ax.pf, ax.vf, ax.af, self.scratch)
+            if s2[0] == 0.0 and s2[1] == 0.0 and abs(float(s1.sum()) + wait + d2 - big_t) <= _SAME_T * max(big_t, 1e-3):
+                s2[0], j2[0] = wait, 0.0  # the wait takes the (empty) brake slot of the second leg
                 return _two_legs((s1, j1), (s2, j2))
         return None
+
+    def _then(self, first: tuple[FloatArray, FloatArray], big_t: float,
+              nominal: tuple[float, float, FloatArray, FloatArray] | None = None) -> tuple[FloatArray, FloatArray] | None:
+        """``first`` then the fastest in-range leg from where it really ends, if the sum lasts ``big_t``.
+
+        ``nominal = (p, a, seg, jerk)``: the leg from the state ``(p, 0, a)`` ``first`` aims at, used
+        when ``first`` ends there to :data:`~.position_excursion.SAME_STATE` and the two last ``big_t``.
+        """
+        ax = self.ax
+        p, v, a = end_state(ax.v0, ax.a0, first[0], first[1])
+        t1 = float(first[0].sum())
+        tol = _FIXED_T * max(big_t, 1.0)
+        if nominal is not None:
+            pc, a_c, s2, j2 = nominal
+            near = (abs(ax.p0 + p - pc) <= SAME_STATE * (1.0 + abs(pc)) and abs(v) <= SAME_STATE
+                    and abs(a - a_c) <= SAME_STATE * (1.0 + abs(a_c)))
+            if near and abs(t1 + float(s2.sum()) - big_t) <= tol:
+                return np.concatenate([first[0], s2]), np.concatenate([first[1], j2])
+        d2, s2, j2 = ax.leg(ax.p0 + p, v, a, ax.pf, ax.vf, ax.af, self.scratch)
+        if not abs(t1 + d2 - big_t) <= tol:
+            return None
+        return np.concatenate([first[0], s2]), np.concatenate([first[1], j2])
 
     def least_dwell(self) -> float:
         """The least duration the rest-and-dwell family lasts (s); inf when it has none."""
         r = self.rests()
         return r[0][0] if r else np.inf
-
-
-def _touches_max(ax: _Axis, seg: FloatArray, jerk: FloatArray) -> bool:
-    p, _, _ = _after(ax.v0, ax.a0, seg[:LEG], jerk[:LEG])
-    return abs(ax.p0 + p - ax.p_max) <= abs(ax.p0 + p - ax.p_min)
 
 
 def _natural_stop(ax: _Axis) -> float:
@@ -365,6 +393,8 @@ def keep_in_range(plan: StatePlan, q0: FloatArray, h: FloatArray, v0: FloatArray
         raise LimitViolation(f"no common duration every joint can last inside its position range — limits {limits!r}")
     durations = np.stack([s[0] for s in segs])  # type: ignore[index]
     jerk = np.stack([s[1] for s in segs])  # type: ignore[index]
+    for k, ax in enumerate(axes):
+        _last_exactly(durations[k], jerk[k], ax.v0, ax.a0, big_t)
     slowest = int(np.argmax(t_min))
     binding, joint = plan.binding, plan.binding_joint
     if big_t > float(np.max(t_min)) * (1 + _SAME_T):
@@ -373,6 +403,24 @@ def keep_in_range(plan: StatePlan, q0: FloatArray, h: FloatArray, v0: FloatArray
         binding, joint = "position", slowest
     brake_time = durations[:, 0] + durations[:, 1]
     return StatePlan(durations, jerk, big_t, t_min, brake_time, binding, joint)
+
+
+def _last_exactly(seg: FloatArray, jerk: FloatArray, v0: float, a0: float, big_t: float) -> None:
+    """Make ``seg`` sum to ``big_t`` (s) in place, on the jerk-free segment of least acceleration.
+
+    A fixed-duration family lasts its duration to a rounding (≤ 1e-9 relative); cut off or
+    extended at the end, the last jerk segment would miss the target acceleration by
+    ``j·δ``. Stretched where the acceleration is least (a cruise: zero) only the
+    position moves, by ``v·δ``.
+    """
+    delta = big_t - float(seg.sum())
+    if delta == 0.0:
+        return
+    a = a0 + np.concatenate([[0.0], np.cumsum(seg * jerk)[:-1]])
+    ok = (jerk == 0.0) & (seg + delta >= 0.0) & (seg > 0.0)
+    if np.any(ok):
+        i = int(np.flatnonzero(ok)[np.argmin(np.abs(a[ok]))])
+        seg[i] += delta
 
 
 def _first_lasting(s: _Stretch, big_t: float) -> float:
