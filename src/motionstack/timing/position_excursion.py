@@ -28,7 +28,7 @@ from numba import njit
 from .state_profiles import MAX_PROFILES, WORK_SIZE
 from .state_sync import axis_solution
 
-__all__ = ["LEG", "SAME_STATE", "TOUCH_GRID", "best_touch", "end_state", "excursion", "leg", "touch"]
+__all__ = ["LEG", "SAME_STATE", "TOUCH_GRID", "best_touch", "end_state", "excursion", "leg", "polish", "touch"]
 
 LEG = 9  # segments of one leg: two brake segments and seven profile segments
 TOUCH_GRID = 49  # touch accelerations scanned before the golden-section refinement
@@ -81,6 +81,72 @@ def excursion(v0: float, a0: float, t: np.ndarray, jk: np.ndarray, m: int) -> tu
 
 
 @njit(cache=True, error_model="numpy")
+def polish(v0: float, a0: float, t: np.ndarray, jk: np.ndarray, pd: float, vf: float, af: float) -> None:
+    """Newton steps on three segment durations so the segments end exactly at ``(pd, vf, af)`` (in place).
+
+    The profile solvers accept a target missed by up to 1e-8/1e-10; two or three steps
+    on the best-conditioned triple of non-empty segments bring it to rounding. The
+    column of segment ``i`` is ``∂(p, v, a)_end/∂t_i = (v_i + a_i R + j_i R²/2, a_i + j_i R, j_i)``
+    with ``(v_i, a_i)`` the state at the end of the segment and ``R`` the time after it.
+    Nothing changes if no triple is well conditioned or a step would empty a segment.
+    """
+    m = t.shape[0]
+    jac = np.empty((3, m))
+    for _ in range(3):
+        p = 0.0
+        v = v0
+        a = a0
+        vs = np.empty(m)
+        acc = np.empty(m)
+        for i in range(m):
+            ti = t[i]
+            p += ti * (v + ti * (0.5 * a + ti * jk[i] / 6.0))
+            v += ti * (a + 0.5 * ti * jk[i])
+            a += ti * jk[i]
+            vs[i] = v
+            acc[i] = a
+        r0, r1, r2 = pd - p, vf - v, af - a
+        if abs(r0) <= 1e-16 * (1.0 + abs(pd)) and abs(r1) <= 1e-16 * (1.0 + abs(vf)) and abs(r2) <= 1e-16 * (
+                1.0 + abs(af)):
+            return
+        rest = 0.0
+        for i in range(m - 1, -1, -1):
+            jac[0, i] = vs[i] + acc[i] * rest + 0.5 * jk[i] * rest * rest
+            jac[1, i] = acc[i] + jk[i] * rest
+            jac[2, i] = jk[i]
+            rest += t[i]
+        best = 0.0
+        bi, bj, bk = -1, -1, -1
+        for i in range(m):
+            if t[i] <= 0.0:
+                continue
+            for q in range(i + 1, m):
+                if t[q] <= 0.0:
+                    continue
+                for k in range(q + 1, m):
+                    if t[k] <= 0.0:
+                        continue
+                    det = (jac[0, i] * (jac[1, q] * jac[2, k] - jac[2, q] * jac[1, k])
+                           - jac[0, q] * (jac[1, i] * jac[2, k] - jac[2, i] * jac[1, k])
+                           + jac[0, k] * (jac[1, i] * jac[2, q] - jac[2, i] * jac[1, q]))
+                    if abs(det) > best:
+                        best, bi, bj, bk = abs(det), i, q, k
+        if bi < 0 or best <= 1e-9 * (1.0 + np.max(np.abs(jac))) ** 3:
+            return
+        mat = np.empty((3, 3))
+        for c, col in enumerate((bi, bj, bk)):
+            mat[0, c], mat[1, c], mat[2, c] = jac[0, col], jac[1, col], jac[2, col]
+        step = np.linalg.solve(mat, np.array([r0, r1, r2]))
+        if t[bi] + step[0] < 0.0 or t[bj] + step[1] < 0.0 or t[bk] + step[2] < 0.0:
+            return
+        if abs(step[0]) + abs(step[1]) + abs(step[2]) > 1e-6 * (1.0 + t.sum()):
+            return  # not a rounding: leave the solver's profile alone
+        t[bi] += step[0]
+        t[bj] += step[1]
+        t[bk] += step[2]
+
+
+@njit(cache=True, error_model="numpy")
 def leg(pd: float, v0: float, a0: float, vf: float, af: float, v_max: float, v_min: float, a_max: float,
         a_min: float, j: float, lo: float, hi: float, seg: np.ndarray, jerk: np.ndarray,
         brake_out: np.ndarray, out_t: np.ndarray, out_j: np.ndarray, out_dir: np.ndarray, block: np.ndarray,
@@ -116,6 +182,11 @@ def leg(pd: float, v0: float, a0: float, vf: float, af: float, v_max: float, v_m
             for k in range(LEG):
                 seg[k] = cand_t[k]
                 jerk[k] = cand_j[k]
+    if best_d < np.inf:
+        polish(v0, a0, seg, jerk, pd, vf, af)
+        best_d = 0.0
+        for k in range(LEG):
+            best_d += seg[k]
     return best_d
 
 

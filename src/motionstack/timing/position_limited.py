@@ -41,7 +41,7 @@ from ..errors import LimitViolation
 from ..limits import JointLimits
 from ..validation import FloatArray
 from .fixed_duration_profile import cruise_profile, scaled_limit_profile, velocity_change
-from .position_excursion import LEG, SAME_STATE, best_touch, end_state, excursion, leg
+from .position_excursion import LEG, SAME_STATE, best_touch, end_state, excursion, leg, polish
 from .state_motion import StatePlan
 from .state_profiles import MAX_PROFILES, WORK_SIZE
 from .state_sync import axis_solution, sync_duration
@@ -393,7 +393,8 @@ def keep_in_range(plan: StatePlan, q0: FloatArray, h: FloatArray, v0: FloatArray
         raise LimitViolation(f"no common duration every joint can last inside its position range — limits {limits!r}")
     durations = np.stack([s[0] for s in segs])  # type: ignore[index]
     jerk = np.stack([s[1] for s in segs])  # type: ignore[index]
-    for k, ax in enumerate(axes):
+    for k, ax in enumerate(axes):  # the fixed-duration families reach their targets to 1e-10: polish
+        polish(ax.v0, ax.a0, durations[k], jerk[k], ax.pf - ax.p0, ax.vf, ax.af)
         _last_exactly(durations[k], jerk[k], ax.v0, ax.a0, big_t)
     slowest = int(np.argmax(t_min))
     binding, joint = plan.binding, plan.binding_joint
