@@ -81,18 +81,21 @@ def excursion(v0: float, a0: float, t: np.ndarray, jk: np.ndarray, m: int) -> tu
 
 
 @njit(cache=True, error_model="numpy")
-def polish(v0: float, a0: float, t: np.ndarray, jk: np.ndarray, pd: float, vf: float, af: float) -> None:
-    """Newton steps on three segment durations so the segments end exactly at ``(pd, vf, af)`` (in place).
+def polish(v0: float, a0: float, t: np.ndarray, jk: np.ndarray, pd: float, vf: float, af: float,
+           total: float = -1.0) -> None:
+    """Newton steps on the segment durations so the segments end exactly at ``(pd, vf, af)`` (in place).
 
-    The profile solvers accept a target missed by up to 1e-8/1e-10; two or three steps
-    on the best-conditioned triple of non-empty segments bring it to rounding. The
-    column of segment ``i`` is ``∂(p, v, a)_end/∂t_i = (v_i + a_i R + j_i R²/2, a_i + j_i R, j_i)``
-    with ``(v_i, a_i)`` the state at the end of the segment and ``R`` the time after it.
-    Nothing changes if no triple is well conditioned or a step would empty a segment.
+    The profile solvers accept a target missed by up to 1e-8/1e-10; two or three
+    minimum-norm steps over the non-empty segments bring it to rounding. With
+    ``total ≥ 0`` the durations are also made to sum to ``total`` (s). The column of
+    segment ``i`` is ``∂(p, v, a)_end/∂t_i = (v_i + a_i R + j_i R²/2, a_i + j_i R, j_i)``
+    with ``(v_i, a_i)`` the state at the end of the segment and ``R`` the time after it
+    (and 1 for the sum). Nothing changes where a step is not a rounding (above 1e-6 of
+    the duration) or would empty a segment.
     """
     m = t.shape[0]
-    jac = np.empty((3, m))
-    for _ in range(3):
+    rows = 4 if total >= 0.0 else 3
+    for _ in range(4):
         p = 0.0
         v = v0
         a = a0
@@ -105,45 +108,33 @@ def polish(v0: float, a0: float, t: np.ndarray, jk: np.ndarray, pd: float, vf: f
             a += ti * jk[i]
             vs[i] = v
             acc[i] = a
-        r0, r1, r2 = pd - p, vf - v, af - a
-        if abs(r0) <= 1e-16 * (1.0 + abs(pd)) and abs(r1) <= 1e-16 * (1.0 + abs(vf)) and abs(r2) <= 1e-16 * (
-                1.0 + abs(af)):
+        res = np.array([pd - p, vf - v, af - a, total - t.sum() if rows == 4 else 0.0])[:rows]
+        if (abs(res[0]) <= 1e-16 * (1.0 + abs(pd)) and abs(res[1]) <= 1e-16 * (1.0 + abs(vf))
+                and abs(res[2]) <= 1e-16 * (1.0 + abs(af)) and (rows == 3 or abs(res[3]) <= 1e-16 * total)):
             return
+        cols = np.flatnonzero(t > 0.0)
+        if cols.size < rows:
+            return
+        jac = np.empty((rows, cols.size))
         rest = 0.0
+        c = cols.size - 1
         for i in range(m - 1, -1, -1):
-            jac[0, i] = vs[i] + acc[i] * rest + 0.5 * jk[i] * rest * rest
-            jac[1, i] = acc[i] + jk[i] * rest
-            jac[2, i] = jk[i]
+            if t[i] > 0.0:
+                jac[0, c] = vs[i] + acc[i] * rest + 0.5 * jk[i] * rest * rest
+                jac[1, c] = acc[i] + jk[i] * rest
+                jac[2, c] = jk[i]
+                if rows == 4:
+                    jac[3, c] = 1.0
+                c -= 1
             rest += t[i]
-        best = 0.0
-        bi, bj, bk = -1, -1, -1
-        for i in range(m):
-            if t[i] <= 0.0:
-                continue
-            for q in range(i + 1, m):
-                if t[q] <= 0.0:
-                    continue
-                for k in range(q + 1, m):
-                    if t[k] <= 0.0:
-                        continue
-                    det = (jac[0, i] * (jac[1, q] * jac[2, k] - jac[2, q] * jac[1, k])
-                           - jac[0, q] * (jac[1, i] * jac[2, k] - jac[2, i] * jac[1, k])
-                           + jac[0, k] * (jac[1, i] * jac[2, q] - jac[2, i] * jac[1, q]))
-                    if abs(det) > best:
-                        best, bi, bj, bk = abs(det), i, q, k
-        if bi < 0 or best <= 1e-9 * (1.0 + np.max(np.abs(jac))) ** 3:
-            return
-        mat = np.empty((3, 3))
-        for c, col in enumerate((bi, bj, bk)):
-            mat[0, c], mat[1, c], mat[2, c] = jac[0, col], jac[1, col], jac[2, col]
-        step = np.linalg.solve(mat, np.array([r0, r1, r2]))
-        if t[bi] + step[0] < 0.0 or t[bj] + step[1] < 0.0 or t[bk] + step[2] < 0.0:
-            return
-        if abs(step[0]) + abs(step[1]) + abs(step[2]) > 1e-6 * (1.0 + t.sum()):
+        step = np.linalg.lstsq(jac, res)[0]
+        if np.sum(np.abs(step)) > 1e-6 * (1.0 + t.sum()):
             return  # not a rounding: leave the solver's profile alone
-        t[bi] += step[0]
-        t[bj] += step[1]
-        t[bk] += step[2]
+        for q in range(cols.size):
+            if t[cols[q]] + step[q] < 0.0:
+                return
+        for q in range(cols.size):
+            t[cols[q]] += step[q]
 
 
 @njit(cache=True, error_model="numpy")

@@ -394,8 +394,7 @@ def keep_in_range(plan: StatePlan, q0: FloatArray, h: FloatArray, v0: FloatArray
     durations = np.stack([s[0] for s in segs])  # type: ignore[index]
     jerk = np.stack([s[1] for s in segs])  # type: ignore[index]
     for k, ax in enumerate(axes):  # the fixed-duration families reach their targets to 1e-10: polish
-        polish(ax.v0, ax.a0, durations[k], jerk[k], ax.pf - ax.p0, ax.vf, ax.af)
-        _last_exactly(durations[k], jerk[k], ax.v0, ax.a0, big_t)
+        polish(ax.v0, ax.a0, durations[k], jerk[k], ax.pf - ax.p0, ax.vf, ax.af, big_t)
     slowest = int(np.argmax(t_min))
     binding, joint = plan.binding, plan.binding_joint
     if big_t > float(np.max(t_min)) * (1 + _SAME_T):
@@ -404,24 +403,6 @@ def keep_in_range(plan: StatePlan, q0: FloatArray, h: FloatArray, v0: FloatArray
         binding, joint = "position", slowest
     brake_time = durations[:, 0] + durations[:, 1]
     return StatePlan(durations, jerk, big_t, t_min, brake_time, binding, joint)
-
-
-def _last_exactly(seg: FloatArray, jerk: FloatArray, v0: float, a0: float, big_t: float) -> None:
-    """Make ``seg`` sum to ``big_t`` (s) in place, on the jerk-free segment of least acceleration.
-
-    A fixed-duration family lasts its duration to a rounding (≤ 1e-9 relative); cut off or
-    extended at the end, the last jerk segment would miss the target acceleration by
-    ``j·δ``. Stretched where the acceleration is least (a cruise: zero) only the
-    position moves, by ``v·δ``.
-    """
-    delta = big_t - float(seg.sum())
-    if delta == 0.0:
-        return
-    a = a0 + np.concatenate([[0.0], np.cumsum(seg * jerk)[:-1]])
-    ok = (jerk == 0.0) & (seg + delta >= 0.0) & (seg > 0.0)
-    if np.any(ok):
-        i = int(np.flatnonzero(ok)[np.argmin(np.abs(a[ok]))])
-        seg[i] += delta
 
 
 def _first_lasting(s: _Stretch, big_t: float) -> float:
