@@ -20,6 +20,8 @@ from motionstack import JointLimits, LimitViolation
 from motionstack.joint import point_to_point
 from motionstack.timing.position_excursion import excursion
 from motionstack.timing.position_limited import brake_reach
+from motionstack.timing.state_profiles import MAX_PROFILES, WORK_SIZE
+from motionstack.timing.state_sync import axis_solution
 
 V, A, J = 2.0, 5.0, 50.0
 STATE_TOL = 1e-12  # boundary states (rad, rad/s, rad/s²)
@@ -41,7 +43,8 @@ def overshooting(seed: int, n: int, *, rest: bool):
     start state and, backwards, into the target state) and the time-optimal overshoot.
     """
     rng = np.random.default_rng(seed)
-    free_lim = JointLimits(velocity=[V], acceleration=[A], jerk=[J])
+    scratch = (np.empty(3), np.empty((MAX_PROFILES, 7)), np.empty((MAX_PROFILES, 7)), np.empty(MAX_PROFILES),
+               np.empty(5), np.empty(WORK_SIZE))
     while n:
         pd = rng.uniform(-1, 1) * rng.choice([0.01, 0.1, 1.0])
         v0, vf = rng.uniform(-V, V, 2)
@@ -50,17 +53,18 @@ def overshooting(seed: int, n: int, *, rest: bool):
             vf = af = 0.0
         if abs(v0 + a0 * abs(a0) / (2 * J)) > V - 0.05:  # keep clear of brake-first starts (the LP cannot start there)
             continue
-        p0 = rng.uniform(-0.5, 0.5)
-        try:
-            free = point_to_point([p0], [p0 + pd], limits=free_lim, v0=[v0], a0=[a0], v1=[vf], a1=[af])
-        except LimitViolation:
+        _, best = axis_solution(pd, v0, a0, vf, af, V, -V, A, -A, J, *scratch)  # Ruckig's time-optimal profile
+        if best < 0:
             continue
-        high = float(free.extrema(0).high[0])
-        least = p0 + max(0.0, pd, brake_reach(v0, a0, A, -A, J, 1.0), pd + brake_reach(-vf, af, A, -A, J, 1.0))
+        brk, out_t, out_j = scratch[0], scratch[1], scratch[2]
+        seg = np.concatenate([[brk[0], brk[2]], out_t[best]])
+        _, high, _ = excursion(v0, a0, seg, np.concatenate([[brk[1], 0.0], out_j[best]]), 9)
+        least = max(0.0, pd, brake_reach(v0, a0, A, -A, J, 1.0), pd + brake_reach(-vf, af, A, -A, J, 1.0))
         if high - least < 3e-4 * max(1.0, abs(pd)):
             continue
         n -= 1
-        yield p0, v0, a0, p0 + pd, vf, af, least + rng.uniform(0.3, 0.9) * (high - least), free.duration
+        p0 = rng.uniform(-0.5, 0.5)
+        yield p0, v0, a0, p0 + pd, vf, af, p0 + least + rng.uniform(0.3, 0.9) * (high - least), float(seg.sum())
 
 
 def _lp_feasible(big_t, p0, v0, a0, pf, vf, af, p_min, p_max, *, tight: bool, n=LP_STEPS) -> bool:

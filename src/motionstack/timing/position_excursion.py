@@ -82,7 +82,7 @@ def excursion(v0: float, a0: float, t: np.ndarray, jk: np.ndarray, m: int) -> tu
 
 @njit(cache=True, error_model="numpy")
 def polish(v0: float, a0: float, t: np.ndarray, jk: np.ndarray, pd: float, vf: float, af: float,
-           total: float = -1.0) -> None:
+           total: float = -1.0, a_max: float = np.inf, a_min: float = -np.inf) -> None:
     """Newton steps on the segment durations so the segments end exactly at ``(pd, vf, af)`` (in place).
 
     The profile solvers accept a target missed by up to 1e-8/1e-10; two or three
@@ -90,8 +90,9 @@ def polish(v0: float, a0: float, t: np.ndarray, jk: np.ndarray, pd: float, vf: f
     ``total ≥ 0`` the durations are also made to sum to ``total`` (s). The column of
     segment ``i`` is ``∂(p, v, a)_end/∂t_i = (v_i + a_i R + j_i R²/2, a_i + j_i R, j_i)``
     with ``(v_i, a_i)`` the state at the end of the segment and ``R`` the time after it
-    (and 1 for the sum). Nothing changes where a step is not a rounding (above 1e-6 of
-    the duration) or would empty a segment.
+    (and 1 for the sum). A jerk segment that ends on an acceleration limit keeps its
+    length (the plateau after it stays on the limit). Nothing changes where a step is
+    not a rounding (above 1e-6 of the duration) or would empty a segment.
     """
     m = t.shape[0]
     rows = 4 if total >= 0.0 else 3
@@ -112,14 +113,15 @@ def polish(v0: float, a0: float, t: np.ndarray, jk: np.ndarray, pd: float, vf: f
         if (abs(res[0]) <= 1e-16 * (1.0 + abs(pd)) and abs(res[1]) <= 1e-16 * (1.0 + abs(vf))
                 and abs(res[2]) <= 1e-16 * (1.0 + abs(af)) and (rows == 3 or abs(res[3]) <= 1e-16 * total)):
             return
-        cols = np.flatnonzero(t > 0.0)
+        on_limit = (jk != 0.0) & ((acc >= a_max * (1.0 - 1e-9)) | (acc <= a_min * (1.0 - 1e-9)))
+        cols = np.flatnonzero((t > 0.0) & ~on_limit)
         if cols.size < rows:
             return
         jac = np.empty((rows, cols.size))
         rest = 0.0
         c = cols.size - 1
         for i in range(m - 1, -1, -1):
-            if t[i] > 0.0:
+            if t[i] > 0.0 and not on_limit[i]:
                 jac[0, c] = vs[i] + acc[i] * rest + 0.5 * jk[i] * rest * rest
                 jac[1, c] = acc[i] + jk[i] * rest
                 jac[2, c] = jk[i]
@@ -174,7 +176,7 @@ def leg(pd: float, v0: float, a0: float, vf: float, af: float, v_max: float, v_m
                 seg[k] = cand_t[k]
                 jerk[k] = cand_j[k]
     if best_d < np.inf:
-        polish(v0, a0, seg, jerk, pd, vf, af)
+        polish(v0, a0, seg, jerk, pd, vf, af, -1.0, a_max, a_min)
         best_d = 0.0
         for k in range(LEG):
             best_d += seg[k]

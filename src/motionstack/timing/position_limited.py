@@ -394,7 +394,7 @@ def keep_in_range(plan: StatePlan, q0: FloatArray, h: FloatArray, v0: FloatArray
     durations = np.stack([s[0] for s in segs])  # type: ignore[index]
     jerk = np.stack([s[1] for s in segs])  # type: ignore[index]
     for k, ax in enumerate(axes):  # the fixed-duration families reach their targets to 1e-10: polish
-        polish(ax.v0, ax.a0, durations[k], jerk[k], ax.pf - ax.p0, ax.vf, ax.af, big_t)
+        polish(ax.v0, ax.a0, durations[k], jerk[k], ax.pf - ax.p0, ax.vf, ax.af, big_t, ax.lim[2], ax.lim[3])
     slowest = int(np.argmax(t_min))
     binding, joint = plan.binding, plan.binding_joint
     if big_t > float(np.max(t_min)) * (1 + _SAME_T):
