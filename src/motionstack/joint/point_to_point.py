@@ -80,8 +80,11 @@ def point_to_point(
     q0, q1 : array_like, shape (dof,)
         Start and goal configuration, rad (or m), dof ≥ 1.
     limits : JointLimits, optional
-        Velocity and acceleration limits (and jerk for ``double_s``; position limits are
-        checked). With limits the motion is as fast as they allow.
+        Velocity and acceleration limits (and jerk for ``double_s``). Position limits are
+        checked; for ``double_s`` from or to a moving state they are planned: a joint whose
+        time-optimal profile would leave its range gets the fastest one that stays inside
+        (:mod:`motionstack.timing.position_limited`). With limits the motion is as fast as
+        they allow.
     duration : float, optional
         Duration, s. With ``limits`` too, it must be at least the minimum they allow.
     law : str
@@ -114,7 +117,9 @@ def point_to_point(
         names the input).
     LimitViolation
         ``duration`` shorter than the limits allow, a start/goal outside the position
-        limits, or a boundary velocity above the velocity limit (joints numbered from 1).
+        limits, a start state even the hardest brake cannot keep in its range (or a target
+        state only reached from beyond it), or a boundary velocity above the velocity
+        limit (joints numbered from 1).
 
     Warns
     -----

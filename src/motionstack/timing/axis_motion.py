@@ -250,7 +250,7 @@ class SynchronizedMotion:
         The law or profile used.
     binding : str
         What set the duration: ``"velocity"``, ``"acceleration"``, ``"jerk"``,
-        ``"duration"`` (given), ``"synchronization"`` (a boundary-velocity axis could not
+        ``"position"`` (a joint's range: its fastest in-range profile), ``"duration"`` (given), ``"synchronization"`` (a boundary-velocity axis could not
         last the slowest axis's time) or ``"none"`` (no motion).
     binding_joint : int
         The axis whose limit binds, **0-based** index (-1 when none); messages say
