@@ -148,20 +148,29 @@ def limited_optimum(ax: _Axis, scratch: _Scratch) -> tuple[float, FloatArray, Fl
     _check_reach(ax)
     d, s, jk = ax.leg(ax.p0, ax.v0, ax.a0, ax.pf, ax.vf, ax.af, scratch)
     best = (d, *_pad(s, jk), np.nan)
-    for side, bound in ((1.0, ax.p_max), (-1.0, ax.p_min)):
-        if not math.isfinite(bound):
-            continue
-        seg, jerk = np.zeros(2 * LEG), np.zeros(2 * LEG)
-        t, a_c = best_touch(side, ax.p0, ax.pf, ax.v0, ax.a0, ax.vf, ax.af, *ax.lim, ax.p_min, ax.p_max, ax.tol,
-                            seg, jerk)
-        if t < best[0]:
-            best = (t, seg, jerk, a_c)
+    touching = _touch(ax)
+    if touching is not None and touching[0] < best[0]:
+        best = touching
     if not best[0] < np.inf:
         raise LimitViolation(
             f"joint {ax.k + 1}: no jerk-limited motion from the start state (v0={ax.v0!r}, a0={ax.a0!r}) to the "
             f"target {ax.pf!r} (v1={ax.vf!r}, a1={ax.af!r}) stays in the range [{ax.p_min!r}, {ax.p_max!r}] — "
             "hint: lower the start velocity toward the limit or move the target away from it"
         )
+    return best
+
+
+def _touch(ax: _Axis) -> tuple[float, FloatArray, FloatArray, float] | None:
+    """The fastest two-leg motion through a touch of either end of the range: ``(T, seg, jerk, a_c)``."""
+    best = None
+    for side, bound in ((1.0, ax.p_max), (-1.0, ax.p_min)):
+        if not math.isfinite(bound):
+            continue
+        seg, jerk = np.zeros(2 * LEG), np.zeros(2 * LEG)
+        t, a_c = best_touch(side, ax.p0, ax.pf, ax.v0, ax.a0, ax.vf, ax.af, *ax.lim, ax.p_min, ax.p_max, ax.tol,
+                            seg, jerk)
+        if t < np.inf and (best is None or t < best[0]):
+            best = (t, seg, jerk, a_c)
     return best
 
 
@@ -249,6 +258,13 @@ class _Stretch:
                  scratch: _Scratch) -> None:
         self.ax, self.optimum, self.scratch = ax, optimum, scratch
         self._rests: list[tuple[float, FloatArray, FloatArray, FloatArray, FloatArray]] | None = None
+        self._touch: tuple = None  # type: ignore[assignment]
+
+    def touch(self) -> tuple[float, FloatArray, FloatArray, float] | None:
+        """The fastest two-leg motion through a touch of either range end, or None (computed once)."""
+        if self._touch is None:
+            self._touch = _touch(self.ax) or ()
+        return self._touch or None
 
     def rests(self) -> list[tuple[float, FloatArray, FloatArray, FloatArray, FloatArray]]:
         """Rest states with a dwell: (least duration, leg 1, leg 2) through each, fastest first."""
@@ -274,6 +290,8 @@ class _Stretch:
         got = _standard(ax, big_t, self.scratch)
         if got is not None:
             return got
+        if opt is None or math.isnan(opt[3]):
+            opt = self.touch()  # a joint stretched out of its range: stretch a touch of the limit instead
         if opt is not None and big_t > opt[0] and not math.isnan(opt[3]):
             seg, jerk = opt[1], opt[2]
             t1 = float(seg[:LEG].sum())
