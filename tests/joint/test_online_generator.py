@@ -290,3 +290,21 @@ def test_asymmetric_limits_hold_side_by_side_and_reach_in_the_offline_time():
     first = next(k for k, s in enumerate(steps) if s.reached)
     assert first == int(np.ceil(offline.duration / DT - 1e-9)) - 1
     np.testing.assert_allclose(x[first + 1, 0], goal.position, atol=1e-12)
+
+
+def test_position_limits_are_planned_not_overshot():
+    """A target near the range's end, approached fast: the generator's motion stays inside
+    (the time-optimal profile would overshoot), and no motion inside is refused."""
+    lim = JointLimits(velocity=V, acceleration=A, jerk=J, position_min=[-1.0, -1.0, -1.0],
+                      position_max=[0.06, 1.0, 1.0])
+    start = MotionState(np.zeros(3), np.array([0.5, 0.0, 0.0]))
+    goal = MotionState(np.array([0.05, -0.5, 0.2]))
+    free = point_to_point(np.zeros(3), goal.position, limits=JointLimits(velocity=V, acceleration=A, jerk=J),
+                          v0=start.velocity)
+    assert free.extrema(0).high[0] > 0.06  # unlimited, joint 1 would leave its range
+    otg = OnlineGenerator(3, lim, period=DT)
+    x, steps = run(otg, start, lambda k: goal, 2000)
+    assert np.all(x[:, 0] <= lim.position_max + 1e-9) and np.all(x[:, 0] >= lim.position_min - 1e-9)
+    assert any(s.reached for s in steps)
+    assert otg.duration == pytest.approx(point_to_point(np.zeros(3), goal.position, limits=lim,
+                                                        v0=start.velocity).duration, abs=DURATION_ATOL)

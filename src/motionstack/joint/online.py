@@ -26,6 +26,7 @@ from numpy.typing import ArrayLike
 from ..errors import InvalidInput, LimitViolation
 from ..limits import JointLimits
 from ..timing.piecewise import PiecewisePolynomial
+from ..timing.position_limited import keep_in_range
 from ..timing.state_motion import plan_state_to_state
 from ..timing.state_profiles import MAX_PROFILES, WORK_SIZE
 from ..timing.state_sync import axis_solution
@@ -342,11 +343,13 @@ class OnlineGenerator:
         if self.synchronized:
             try:
                 plan = plan_state_to_state(h, v0, a0, v1, a1, *self._lim, limits=self.limits)
-                d, jk = plan.durations, plan.jerk
-                ends = np.full(self.dof, plan.duration)
             except LimitViolation:  # a joint that cannot last the common duration: each its own
                 self.synchronized = False
                 self.fallbacks += 1
+            else:  # position limits planned: the fastest motion inside the ranges (or LimitViolation)
+                plan = keep_in_range(plan, current.position, h, v0, a0, v1, a1, *self._lim, limits=self.limits)
+                d, jk = plan.durations, plan.jerk
+                ends = np.full(self.dof, plan.duration)
         if not self.synchronized:
             d, jk, ends = self._own_profiles(h, v0, a0, v1, a1)
         q = np.empty_like(d)

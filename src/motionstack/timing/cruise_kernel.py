@@ -18,14 +18,14 @@ from numba import njit
 
 from ..validation import FloatArray
 
-__all__ = ["cruise_profile_kernel"]
+__all__ = ["cruise_profile_kernel", "velocity_change"]
 
 _GRID = 257
 _BISECT = 100
 
 
 @njit(cache=True, error_model="numpy")
-def _change(v: float, a: float, vt: float, a_max: float, a_min: float, j: float,
+def velocity_change(v: float, a: float, vt: float, a_max: float, a_min: float, j: float,
             to_state: bool) -> tuple[float, float, float, float]:
     """Fastest change (v, a) → (vt, 0) (or (vt, 0) → (v, a) with ``to_state``): the three
     durations and the sign of the first jerk (jerks ``s·j, 0, −s·j``; reversed with ``to_state``).
@@ -66,8 +66,8 @@ def _travel(ta: float, tb: float, tc: float, ja: float, jc: float, v: float, a: 
 def _family(pd: float, v0: float, a0: float, vf: float, af: float, vc: float, a_max: float, a_min: float,
             j: float) -> tuple[float, float]:
     """Duration and cruise time of the cruise profile at cruise velocity ``vc``."""
-    a1, a2, a3, s1 = _change(v0, a0, vc, a_max, a_min, j, False)
-    b1, b2, b3, s2 = _change(vf, af, vc, a_max, a_min, j, True)
+    a1, a2, a3, s1 = velocity_change(v0, a0, vc, a_max, a_min, j, False)
+    b1, b2, b3, s2 = velocity_change(vf, af, vc, a_max, a_min, j, True)
     p1 = _travel(a1, a2, a3, s1 * j, -s1 * j, v0, a0)
     p2 = _travel(b1, b2, b3, s2 * j, -s2 * j, vc, 0.0)
     tc = (pd - p1 - p2) / vc
@@ -179,8 +179,8 @@ def cruise_profile_kernel(pd: float, v0: float, a0: float, vf: float, af: float,
             best_err, best_x = err, x
     if best_err < np.inf:
         d, tcx = _family(pd, v0, a0, vf, af, best_x, a_max, a_min, j)
-        a1, a2, a3, s1 = _change(v0, a0, best_x, a_max, a_min, j, False)
-        b1, b2, b3, s2 = _change(vf, af, best_x, a_max, a_min, j, True)
+        a1, a2, a3, s1 = velocity_change(v0, a0, best_x, a_max, a_min, j, False)
+        b1, b2, b3, s2 = velocity_change(vf, af, best_x, a_max, a_min, j, True)
         out_t[0], out_t[1], out_t[2], out_t[3], out_t[4], out_t[5], out_t[6] = a1, a2, a3, tcx, b1, b2, b3
         out_j[0], out_j[1], out_j[2], out_j[3] = s1 * j, 0.0, -s1 * j, 0.0
         out_j[4], out_j[5], out_j[6] = s2 * j, 0.0, -s2 * j

@@ -40,7 +40,8 @@ import numpy as np
 from ..errors import LimitViolation
 from ..limits import JointLimits
 from ..validation import FloatArray
-from .fixed_duration_profile import cruise_profile, scaled_limit_profile, velocity_change
+from .cruise_kernel import velocity_change
+from .fixed_duration_profile import cruise_profile, scaled_limit_profile
 from .position_excursion import LEG, SAME_STATE, best_touch, end_state, excursion, leg, polish
 from .state_motion import StatePlan
 from .state_profiles import MAX_PROFILES, WORK_SIZE
@@ -353,8 +354,9 @@ def _natural_stop(ax: _Axis) -> float:
     axis_solution(0.0, ax.v0, ax.a0, 0.0, 0.0, *ax.lim, *scratch.args())
     brk = scratch.brake_out
     p, v, a = _after(ax.v0, ax.a0, np.array([brk[0], brk[2]]), np.array([brk[1], 0.0]))
-    t, jk = velocity_change(v, a, 0.0, ax.lim[2], ax.lim[3], ax.lim[4])
-    dp, _, _ = _after(v, a, t, jk)
+    t1, t2, t3, sign = velocity_change(v, a, 0.0, ax.lim[2], ax.lim[3], ax.lim[4], False)
+    jerk = sign * ax.lim[4]
+    dp, _, _ = _after(v, a, np.array([t1, t2, t3]), np.array([jerk, 0.0, -jerk]))
     return ax.p0 + p + dp
 
 
