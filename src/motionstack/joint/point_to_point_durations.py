@@ -64,6 +64,10 @@ def point_to_point_durations(
         the durations are Ruckig's (to ~1e-13 s): each joint's time-optimal extremal
         profiles and blocked durations, compiled (numba), no Python loop per problem.
 
+    Position limits are not part of these durations: where a time-optimal profile would
+    leave a joint's range, :func:`~motionstack.joint.point_to_point` plans a slower one that
+    stays inside, so its duration can be longer than the batch's.
+
     Returns
     -------
     ndarray, shape (P,)

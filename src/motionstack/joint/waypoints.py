@@ -24,6 +24,7 @@ from ..errors import InvalidInput, LimitViolation
 from ..limits import JointLimits
 from ..timing.axis_motion import MotionSpec, SynchronizedMotion, motion_spec, verify_motion
 from ..timing.piecewise import PiecewisePolynomial
+from ..timing.position_limited import keep_in_range
 from ..timing.profile_synchronization import profile_limits, signed_profile_limits
 from ..timing.state_motion import plan_state_to_state
 from ..validation import FloatArray, as_float_array
@@ -342,6 +343,7 @@ def _chain_trajectory(points: FloatArray, h: FloatArray, spec: MotionSpec, vel: 
         if key not in cache:
             try:
                 plan = plan_state_to_state(h[i], *state, *signed, limits=spec.limits)
+                plan = keep_in_range(plan, points[i], h[i], *state, *signed, limits=spec.limits)
             except LimitViolation as e:
                 raise _SegmentFailed(i, e) from None
             pp = plan.trajectory(points[i], full_v[i], full_a[i])
