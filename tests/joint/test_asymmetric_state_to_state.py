@@ -20,6 +20,7 @@ from motionstack import JointLimits, LimitViolation, LimitWarning
 from motionstack.joint import point_to_point, point_to_point_durations
 
 ruckig = pytest.importorskip("ruckig")
+from ruckig_reference import ruckig_duration  # noqa: E402 (after the skip)
 
 DT_TOL = 1e-9  # s, duration agreement with Ruckig
 LIMIT_RTOL = 1e-9  # limits held (relative)
@@ -30,23 +31,6 @@ def random_limits(rng, dof):
     return JointLimits(velocity_max=rng.uniform(0.5, 3.0, dof), velocity_min=-rng.uniform(0.5, 3.0, dof),
                        acceleration_max=rng.uniform(1.0, 8.0, dof), acceleration_min=-rng.uniform(1.0, 8.0, dof),
                        jerk=rng.uniform(10.0, 80.0, dof))
-
-
-def ruckig_duration(q0, q1, v0, a0, v1, a1, lim):
-    dof = len(q0)
-    inp = ruckig.InputParameter(dof)
-    inp.current_position, inp.target_position = list(q0), list(q1)
-    inp.current_velocity, inp.target_velocity = list(v0), list(v1)
-    inp.current_acceleration, inp.target_acceleration = list(a0), list(a1)
-    inp.max_velocity, inp.min_velocity = list(lim.velocity_max), list(lim.velocity_min)
-    inp.max_acceleration, inp.min_acceleration = list(lim.acceleration_max), list(lim.acceleration_min)
-    inp.max_jerk = list(lim.jerk)
-    traj = ruckig.Trajectory(dof)
-    try:
-        res = ruckig.Ruckig(dof).calculate(inp, traj)
-    except Exception:  # noqa: BLE001 - RuckigError: Ruckig refuses the problem
-        return None
-    return traj.duration if res in (ruckig.Result.Working, ruckig.Result.Finished) else None
 
 
 def problems(kind, n, dof, seed):

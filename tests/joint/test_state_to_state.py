@@ -16,26 +16,12 @@ from motionstack import JointLimits, LimitViolation
 from motionstack.joint import point_to_point, point_to_point_durations
 
 ruckig = pytest.importorskip("ruckig")
+from ruckig_reference import ruckig_duration  # noqa: E402 (after the skip)
 
 DT_TOL = 1e-9  # s, duration agreement with Ruckig
 STATE_TOL = 1e-12  # boundary states reached (rad, rad/s, rad/s²)
 LIMIT_RTOL = 1e-9  # limits held (relative)
 V, A, J = 2.0, 5.0, 50.0
-
-
-def ruckig_duration(q0, q1, v0, a0, v1, a1, v, a, j):
-    dof = len(q0)
-    inp = ruckig.InputParameter(dof)
-    inp.current_position, inp.target_position = list(q0), list(q1)
-    inp.current_velocity, inp.target_velocity = list(v0), list(v1)
-    inp.current_acceleration, inp.target_acceleration = list(a0), list(a1)
-    inp.max_velocity, inp.max_acceleration, inp.max_jerk = list(v), list(a), list(j)
-    traj = ruckig.Trajectory(dof)
-    try:
-        res = ruckig.Ruckig(dof).calculate(inp, traj)
-    except Exception:  # noqa: BLE001 - RuckigError: Ruckig refuses the problem
-        return None
-    return traj.duration if res in (ruckig.Result.Working, ruckig.Result.Finished) else None
 
 
 def problems(kind, n, dof, seed):
@@ -60,7 +46,7 @@ def test_durations_equal_ruckig_and_states_reached(kind):
     lim = JointLimits(velocity=[V] * dof, acceleration=[A] * dof, jerk=[J] * dof)
     solved = 0
     for q0, q1, v0, a0, v1, a1 in problems(kind, 120, dof, {"rest": 1, "start": 2, "state": 3, "brake": 4}[kind]):
-        ref = ruckig_duration(q0, q1, v0, a0, v1, a1, lim.velocity, lim.acceleration, lim.jerk)
+        ref = ruckig_duration(q0, q1, v0, a0, v1, a1, lim)
         if ref is None:
             with pytest.raises(LimitViolation):
                 point_to_point(q0, q1, limits=lim, v0=v0, a0=a0, v1=v1, a1=a1)
@@ -93,8 +79,7 @@ def test_batch_durations_equal_ruckig(kind):
     lim = JointLimits(velocity=[V] * dof, acceleration=[A] * dof, jerk=[J] * dof)
     rows = list(problems(kind, n, dof, 10 + len(kind)))
     q0, q1, v0, a0, v1, a1 = (np.array([r[i] for r in rows]) for i in range(6))
-    ref = np.array([ruckig_duration(*(x[i] for x in (q0, q1, v0, a0, v1, a1)), lim.velocity, lim.acceleration,
-                                    lim.jerk) or np.nan for i in range(n)])
+    ref = np.array([ruckig_duration(*(x[i] for x in (q0, q1, v0, a0, v1, a1)), lim) or np.nan for i in range(n)])
     ok = np.isfinite(ref)
     ours = point_to_point_durations(q0[ok], q1[ok], limits=lim, v0=v0[ok], a0=a0[ok], v1=v1[ok], a1=a1[ok])
     np.testing.assert_allclose(ours, ref[ok], rtol=0, atol=DT_TOL)
