@@ -114,6 +114,21 @@ def _solve_branch(lo: float, hi: float, glo: float, ghi: float, m_lo: int, m_hi:
 
 
 @njit(cache=True, error_model="numpy")
+def _plausible(g: FloatArray, i: int, r: int) -> bool:
+    """Whether branch ``r`` may cross zero between grid rows ``i`` and ``i + 1`` where branches
+    meet at a fold: two branches that meet approach each other, so a branch whose slower
+    (faster) neighbour is on its own side of zero at the row where both exist is unlikely
+    to reach zero before the fold. An ordering hint only: every bracket is still tried."""
+    k = i if np.isfinite(g[i, r]) else i + 1
+    x = g[k, r]
+    if r >= 1 and np.isfinite(g[k, r - 1]) and x > 0.0 and g[k, r - 1] > 0.0:
+        return False
+    if r + 1 < g.shape[1] and np.isfinite(g[k, r + 1]) and x < 0.0 and g[k, r + 1] < 0.0:
+        return False
+    return True
+
+
+@njit(cache=True, error_model="numpy")
 def scaled_limit_kernel(pd: float, v0: float, a0: float, vf: float, af: float, duration: float, v_max: float,
                         v_min: float, a_max: float, a_min: float, j: float, grid_jerk: FloatArray,
                         grid_acc: FloatArray, seg_t: FloatArray, seg_j: FloatArray, brake: FloatArray,
@@ -144,8 +159,10 @@ def scaled_limit_kernel(pd: float, v0: float, a0: float, vf: float, af: float, d
             if i == n - 1:
                 continue
             smooth = count[i] == count[i + 1]
-            for q in range(BRANCHES):
-                r = q if smooth else (q + 1) % BRANCHES  # a fold: the slower branches' side first
+            for q in range(2 * BRANCHES):
+                r = q % BRANCHES
+                if (q >= BRANCHES) != (not smooth and not _plausible(g, i, r)):
+                    continue  # across a fold: the plausible brackets first, the others after
                 a, b = g[i, r], g[i + 1, r]
                 if a * b <= 0.0 and not (np.isinf(a) and np.isinf(b)) and _solve_branch(
                         grid[i], grid[i + 1], a, b, count[i], count[i + 1], r, jerk, pd, v0, a0, vf, af, duration,
