@@ -42,12 +42,6 @@ def cruise_profile(pd: float, v0: float, a0: float, vf: float, af: float, durati
     return t, jk
 
 
-def _reduction_grids(af: float, a_max: float, a_min: float) -> tuple[FloatArray, FloatArray]:
-    """The jerk and acceleration reduction factors tried first (48 each, up to 1)."""
-    a_floor = max(abs(af) / a_max if af > 0 else abs(af) / -a_min, 0.0)
-    return np.geomspace(1e-3, 1.0, 48), np.geomspace(max(a_floor, 1e-3) * (1 + 1e-9), 1.0, 48)
-
-
 def scaled_limit_profile(pd: float, v0: float, a0: float, vf: float, af: float, duration: float, v_max: float,
                          v_min: float, a_max: float, a_min: float, j: float) -> tuple[FloatArray, FloatArray] | None:
     """Nine segments (brake + profile; durations, jerks) lasting exactly ``duration``, or None.
@@ -55,11 +49,10 @@ def scaled_limit_profile(pd: float, v0: float, a0: float, vf: float, af: float, 
     An extremal profile under reduced jerk (then acceleration) limits, on any branch of
     extremal durations (:func:`~.scaled_limit_kernel.scaled_limit_kernel`, compiled).
     """
-    grid_j, grid_a = _reduction_grids(af, a_max, a_min)
     seg_t, seg_j = np.empty(9), np.empty(9)
     if not scaled_limit_kernel(float(pd), float(v0), float(a0), float(vf), float(af), float(duration),
-                               float(v_max), float(v_min), float(a_max), float(a_min), float(j), grid_j, grid_a,
-                               seg_t, seg_j, np.empty(3), np.empty((MAX_PROFILES, 7)), np.empty((MAX_PROFILES, 7)),
+                               float(v_max), float(v_min), float(a_max), float(a_min), float(j), seg_t, seg_j,
+                               np.empty(3), np.empty((MAX_PROFILES, 7)), np.empty((MAX_PROFILES, 7)),
                                np.empty(MAX_PROFILES), np.empty(5), np.empty(WORK_SIZE)):
         return None
     return seg_t, seg_j

@@ -25,10 +25,11 @@ from ..validation import FloatArray
 from .state_profiles import MAX_PROFILES, distinct_durations
 from .state_sync import axis_solution
 
-__all__ = ["BRANCHES", "scaled_limit_kernel"]
+__all__ = ["BRANCHES", "GRID", "scaled_limit_kernel"]
 
 _BISECT = 100
 BRANCHES = 4  # extremal-duration branches followed (the fastest and three slower ones)
+GRID = 48  # reduction factors per family
 
 
 @njit(cache=True, error_model="numpy")
@@ -130,13 +131,13 @@ def _plausible(g: FloatArray, i: int, r: int) -> bool:
 
 @njit(cache=True, error_model="numpy")
 def scaled_limit_kernel(pd: float, v0: float, a0: float, vf: float, af: float, duration: float, v_max: float,
-                        v_min: float, a_max: float, a_min: float, j: float, grid_jerk: FloatArray,
-                        grid_acc: FloatArray, seg_t: FloatArray, seg_j: FloatArray, brake: FloatArray,
-                        out_t: FloatArray, out_j: FloatArray, out_dir: FloatArray, block: FloatArray,
-                        ws: FloatArray) -> bool:
+                        v_min: float, a_max: float, a_min: float, j: float, seg_t: FloatArray,
+                        seg_j: FloatArray, brake: FloatArray, out_t: FloatArray, out_j: FloatArray,
+                        out_dir: FloatArray, block: FloatArray, ws: FloatArray) -> bool:
     """Nine segments (brake + profile) lasting exactly ``duration`` into ``seg_t``/``seg_j``; False if none.
 
-    ``grid_jerk``/``grid_acc``: the reduction factors tried (ascending, ending at 1). The
+    The reduction factors tried: :data:`GRID` geometric steps from 1e-3 (the jerk) or from
+    the least acceleration factor that still reaches the target acceleration, up to 1. The
     grid is walked from the mildest reduction and each bracket solved as it appears:
     regula falsi where the same branches are at both ends, else bisection (a vanished
     branch counts +inf for the fastest, −inf for the others), stopped early when it closes
@@ -144,10 +145,14 @@ def scaled_limit_kernel(pd: float, v0: float, a0: float, vf: float, af: float, d
     """
     dur = np.empty(MAX_PROFILES)
     idx = np.empty(MAX_PROFILES, dtype=np.int64)
+    a_floor = max(af / a_max if af > 0 else af / a_min, 0.0)
+    n = GRID
+    grid = np.empty(n)
     for which in range(2):
         jerk = which == 0
-        grid = grid_jerk if jerk else grid_acc
-        n = grid.size
+        lo = 1e-3 if jerk else max(a_floor, 1e-3) * (1 + 1e-9)
+        for i in range(n):  # geometric, ascending, the last exactly 1
+            grid[i] = lo ** (1.0 - i / (n - 1))
         g = np.empty((n, BRANCHES))
         count = np.empty(n, dtype=np.int64)
         for i in range(n - 1, -1, -1):
