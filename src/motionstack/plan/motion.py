@@ -20,6 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..validation import FloatArray
+from ._kernels import certify_many
 
 __all__ = ["MAX_EVALUATIONS", "MIN_STEP", "EdgeCheck", "Validity", "dense_min_distance"]
 
@@ -154,8 +155,6 @@ class Validity:
 
     def _edges_compiled(self, QA: FloatArray, QB: FloatArray, DA: FloatArray | None,
                         DB: FloatArray | None) -> list[EdgeCheck]:
-        from ._kernels import certify_many
-
         M = QA.shape[0]
         self.edge_checks += M
         extra = 0

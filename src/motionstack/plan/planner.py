@@ -9,6 +9,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import InvalidInput
+from ._kernels import warm_up
 from .problem import Problem
 from .result import PlanResult, PlanStatus
 from .scene import Scene
@@ -83,8 +84,6 @@ def plan(scene: Scene, planner: str = "rrt-connect", *, seed: int = 0, time_limi
     if not isinstance(smoothing, int) or isinstance(smoothing, bool) or smoothing < 0:
         raise InvalidInput(f"`smoothing` must be an integer ≥ 0, got {smoothing!r}")
     if isinstance(scene, Scene) and not scene.is_arm:
-        from ._kernels import warm_up
-
         warm_up()                                 # kernel loading is not solve time
     problem = Problem(scene, seed=seed, time_limit=time_limit)
     if planner.startswith("ompl:"):

@@ -20,7 +20,7 @@ from scipy.sparse.csgraph import connected_components, dijkstra
 from ..validation import FloatArray
 from .problem import Problem
 from .result import PlanStatus
-from .rrt import _endpoints, _stats
+from .rrt import _endpoints, _stats, _straight_edge
 from .tree import Outcome
 
 __all__ = ["lazy_prm", "prm"]
@@ -85,9 +85,9 @@ def prm(problem: Problem, *, samples: int = 100, k: int = 10, max_nodes: int = 2
     if isinstance(ends, Outcome):
         return ends
     v = problem.validity
-    if v.edge(problem.start, problem.goal, ends[0], ends[1]).free:
-        return Outcome(PlanStatus.EXACT, np.stack([problem.start, problem.goal]), "the straight edge is free",
-                       _stats(problem, 0, 2))
+    straight = _straight_edge(problem, ends)
+    if straight is not None:
+        return straight
     road = _Roadmap(problem.start, problem.goal, ends[0], ends[1])
     new = np.array([0, 1])
     rounds = 0

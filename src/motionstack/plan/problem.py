@@ -8,6 +8,8 @@ import numpy as np
 
 from ..errors import InvalidInput
 from ..validation import FloatArray
+from .arm_checker import ArmChecker
+from .cspace_checker import CSpaceChecker
 from .motion import Validity
 from .scene import Scene
 
@@ -17,11 +19,7 @@ __all__ = ["Problem", "SampleStream", "make_checker"]
 def make_checker(scene: Scene):  # noqa: ANN201
     """The distance checker of a scene: exact C-space geometry, or coal for an arm."""
     if scene.is_arm:
-        from .arm_checker import ArmChecker
-
         return ArmChecker(scene)
-    from .cspace_checker import CSpaceChecker
-
     return CSpaceChecker(scene.obstacles, scene.dof)
 
 

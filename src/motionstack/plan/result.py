@@ -10,6 +10,7 @@ import numpy as np
 
 from ..errors import PlanningFailed
 from ..validation import FloatArray
+from .path_timing import time_path
 
 __all__ = ["PlanResult", "PlanStatus"]
 
@@ -117,8 +118,6 @@ class PlanResult:
         InvalidInput
             No limits, or limits without velocity/acceleration, or of the wrong size.
         """
-        from .path_timing import time_path
-
         return time_path(self.unwrap(), limits=limits, robot=robot)
 
     def to_dict(self) -> dict[str, Any]:

@@ -17,6 +17,8 @@ import numpy as np
 
 from ..errors import InvalidInput
 from ..validation import FloatArray
+from . import _kernels
+from .cspace_checker import CSpaceChecker
 from .problem import Problem
 from .result import PlanStatus
 from .tree import Outcome, Tree
@@ -58,6 +60,14 @@ def _extend(problem: Problem, tree: Tree, target: FloatArray, step: float) -> tu
     return state, j
 
 
+def _straight_edge(problem: Problem, ends: tuple[FloatArray, FloatArray]) -> Outcome | None:
+    """The straight start–goal path when its edge is free (free space is common), else None."""
+    if problem.validity.edge(problem.start, problem.goal, ends[0], ends[1]).free:
+        return Outcome(PlanStatus.EXACT, np.stack([problem.start, problem.goal]), "the straight edge is free",
+                       _stats(problem, 0, 2))
+    return None
+
+
 def _stats(problem: Problem, iterations: int, nodes: int) -> dict:
     v = problem.validity
     return {"iterations": iterations, "nodes": nodes, "checks": v.state_checks, "edges": v.edge_checks}
@@ -83,13 +93,9 @@ def rrt_connect(problem: Problem, *, range: float | None = None, compiled: bool 
     if isinstance(ends, Outcome):
         return ends
     step = problem.range if range is None else float(range)
-    v = problem.validity
-    # the straight line first: free space is common
-    if v.edge(problem.start, problem.goal, ends[0], ends[1]).free:
-        return Outcome(PlanStatus.EXACT, np.stack([problem.start, problem.goal]), "the straight edge is free",
-                       _stats(problem, 0, 2))
-    from .cspace_checker import CSpaceChecker
-
+    straight = _straight_edge(problem, ends)
+    if straight is not None:
+        return straight
     if compiled is None:
         compiled = isinstance(problem.checker, CSpaceChecker)
     if compiled:
@@ -121,8 +127,6 @@ def rrt_connect(problem: Problem, *, range: float | None = None, compiled: bool 
 
 
 def _rrt_connect_compiled(problem: Problem, ends: tuple[FloatArray, FloatArray], step: float) -> Outcome:
-    from . import _kernels
-
     dof = problem.dof
     geo = problem.checker.kernel_arrays()
     cap = 1024
@@ -212,9 +216,9 @@ def rrt_star(problem: Problem, *, range: float | None = None, goal_bias: float =
         return ends
     step = problem.range if range is None else float(range)
     v = problem.validity
-    if v.edge(problem.start, problem.goal, ends[0], ends[1]).free:
-        return Outcome(PlanStatus.EXACT, np.stack([problem.start, problem.goal]), "the straight edge is free",
-                       _stats(problem, 0, 2))
+    straight = _straight_edge(problem, ends)
+    if straight is not None:
+        return straight
     d = problem.dof
     volume = float(np.prod(problem.upper - problem.lower))
     unit_ball = math.pi ** (d / 2) / math.gamma(d / 2 + 1)
