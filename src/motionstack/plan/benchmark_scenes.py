@@ -12,6 +12,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..robot import load
+from .cspace_checker import CSpaceChecker
+from .motion import Validity
 from .obstacles import CBox, WBox, WSphere, pose_from_xyz_rpy
 from .scene import Scene
 
@@ -26,9 +29,6 @@ def narrow_passage_scene() -> Scene:
 
 def hypercube_scene(seed: int = 0, *, count: int = 20, dof: int = 7) -> Scene:
     """Benchmark (b): ``count`` boxes (half-widths 0.08–0.2) centred within 0.15 of the diagonal."""
-    from .cspace_checker import CSpaceChecker
-    from .motion import Validity
-
     rng = np.random.default_rng(seed)
     start, goal = np.full(dof, 0.05), np.full(dof, 0.95)
     while True:
@@ -43,8 +43,6 @@ def hypercube_scene(seed: int = 0, *, count: int = 20, dof: int = 7) -> Scene:
 
 def ur5_scene() -> Scene:
     """Benchmark (c): the built-in UR5 among a post and a ball (the scene of ``ur5_boxes.yaml``)."""
-    from ..robot import load
-
     obstacles = [WBox(pose_from_xyz_rpy("box", [-0.45, 0.0, 0.25]), [0.15, 0.15, 0.5]),
                  WSphere([0.0, 0.6, 0.6], 0.1)]
     start = [0.9, -1.3, 1.6, -1.9, -1.57, 0.0]
