@@ -7,6 +7,7 @@ import pytest
 from typer.testing import CliRunner
 
 from motionstack.cli import app, main
+from motionstack.spatial import angle_difference
 
 runner = CliRunner()
 
@@ -33,7 +34,11 @@ def test_plan_json_and_csv(tmp_path):
     out = json.loads(res.stdout)
     assert set(out) == {"duration", "length", "final_state", "max_v", "max_omega", "max_steering", "units"}
     assert out["units"]["max_v"] == "m/s" and out["units"]["final_state"] == ["m", "m", "rad", "rad"]
-    np.testing.assert_allclose(out["final_state"], [4.0, 4.0, -np.pi, 0.0], atol=1e-9)
+    x, y, theta, phi = out["final_state"]
+    np.testing.assert_allclose([x, y, phi], [4.0, 4.0, 0.0], atol=1e-9)
+    # the goal heading -π is reached on the circle: compared modulo 2π, reported canonically
+    assert abs(float(angle_difference(theta, -np.pi))) < 1e-9
+    assert -np.pi < theta <= np.pi
     assert max(out["max_v"] / 1.0, out["max_omega"] / 1.0) == pytest.approx(1.0, abs=1e-5)
     header = csv.read_text().splitlines()[0].split(",")
     assert header == ["time_s", "x_m", "y_m", "theta_deg", "phi_deg", "v_m_per_s", "omega_deg_per_s"]

@@ -73,8 +73,13 @@ def test_rhombic_steering_is_coordinated():
 
 def test_angles_on_the_circle():
     assert float(angle_difference(np.radians(-179), np.radians(179))) == pytest.approx(np.radians(2), abs=1e-12)
-    assert float(wrap_angle(np.pi)) == pytest.approx(-np.pi)
-    assert float(wrap_angle(-np.pi)) == pytest.approx(-np.pi)
+    # canonical (−π, π]: −π and +π are one point, reported as +π, and so is an angle a
+    # rounding error away from −π (its sign must not depend on the CPU's last bits)
+    assert float(wrap_angle(np.pi)) == np.pi
+    assert float(wrap_angle(-np.pi)) == np.pi
+    assert float(wrap_angle(-np.pi + 8e-15)) == np.pi
+    assert float(wrap_angle(-np.pi - 5e-16)) == pytest.approx(np.pi, abs=1e-15)
+    assert float(wrap_angle(-np.pi + 1e-6)) == pytest.approx(-np.pi + 1e-6, abs=1e-15)
     raw = wrap_angle(np.linspace(0, 6 * np.pi, 200))
     np.testing.assert_allclose(unwrap_from(0.0, raw), np.linspace(0, 6 * np.pi, 200), atol=1e-12)
     q = Unicycle().integrate([0, 0, 3.1], [0, 0, 0.1])
@@ -92,7 +97,7 @@ def test_se2_integrate_is_exact(twist):
     got = se2_integrate(pose, twist, dt)
     np.testing.assert_allclose(got[:2], end[:2], atol=1e-9)
     assert float(angle_difference(got[2], end[2])) == pytest.approx(0.0, abs=1e-9)
-    assert -np.pi <= got[2] < np.pi
+    assert -np.pi < got[2] <= np.pi
 
 
 @pytest.mark.parametrize("make, fragment", [

@@ -2,8 +2,9 @@
 
 A heading is a point of the circle, not of the real line: the difference of two headings
 is the shortest signed rotation between them, and integrating a heading rate moves along
-the circle. These helpers keep every heading in ``[-π, π)`` and every difference in the
-same interval, so that ``θ = 179°`` and ``θ = -179°`` are 2° apart, not 358°.
+the circle. Headings and their differences follow the library's one angle rule
+(:mod:`motionstack.spatial.angles`): canonical in ``(−π, π]``, so that ``θ = 179°`` and
+``θ = -179°`` are 2° apart, not 358°, and a heading of −π is reported as +π.
 
 Examples
 --------
@@ -12,7 +13,7 @@ Examples
 >>> round(float(np.degrees(angle_difference(np.radians(-179.0), np.radians(179.0)))), 9)
 2.0
 >>> float(wrap_angle(3 * np.pi))
--3.141592653589793
+3.141592653589793
 """
 
 from __future__ import annotations
@@ -20,22 +21,10 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ..spatial.angles import angle_difference, wrap_angle
 from ..validation import FloatArray, as_float_array
 
 __all__ = ["wrap_angle", "angle_difference", "unwrap_from", "se2_integrate", "se2_difference"]
-
-_TWO_PI = 2.0 * np.pi
-
-
-def wrap_angle(angle: ArrayLike) -> FloatArray:
-    """Angle(s) in rad mapped to ``[-π, π)`` (element-wise)."""
-    a = as_float_array("angle", angle)
-    return np.mod(a + np.pi, _TWO_PI) - np.pi
-
-
-def angle_difference(a: ArrayLike, b: ArrayLike) -> FloatArray:
-    """Shortest signed rotation ``a ⊖ b`` in rad, in ``[-π, π)`` (element-wise)."""
-    return wrap_angle(as_float_array("a", a) - as_float_array("b", b))
 
 
 def unwrap_from(start: float, angles: ArrayLike) -> FloatArray:
@@ -56,7 +45,7 @@ def se2_integrate(pose: ArrayLike, twist: ArrayLike, dt: ArrayLike) -> FloatArra
     """Move pose(s) ``(x, y, θ)`` by a constant body twist ``(v, ω)`` for ``dt`` s — exactly.
 
     The motion is the arc of radius ``v/ω`` (a straight line when ``ω = 0``); the heading
-    of the result is wrapped to ``[-π, π)``. Shapes broadcast: ``pose (..., 3)``,
+    of the result is wrapped to ``(−π, π]``. Shapes broadcast: ``pose (..., 3)``,
     ``twist (..., 2)``, ``dt (...)``.
     """
     p = as_float_array("pose", pose)

@@ -125,7 +125,7 @@ class VehicleModel(ABC):
         return np.einsum("...ij,...j->...i", self.G(q), self._u(u))
 
     def integrate(self, q: ArrayLike, dq: ArrayLike) -> FloatArray:
-        """``q ⊕ dq``: add a tangent increment, keeping θ on the circle (wrapped to [-π, π))."""
+        """``q ⊕ dq``: add a tangent increment, keeping θ on the circle (wrapped to (−π, π])."""
         out = self._q(q) + as_float_array("dq", dq)
         out[..., 2] = wrap_angle(out[..., 2])
         return out

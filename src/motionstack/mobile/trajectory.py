@@ -102,7 +102,7 @@ class MobileTrajectory:
                              s=s, sdot=sd)
 
     def final_state(self) -> FloatArray:
-        """(x, y, θ, φ) at the end (SI, θ wrapped to [-π, π))."""
+        """(x, y, θ, φ) at the end (SI, θ canonical in (−π, π])."""
         q = self.path.configuration(1.0)[0]
         return np.array([q[0], q[1], float(wrap_angle(q[2])), float(self.path.steering(1.0)[0])])
 

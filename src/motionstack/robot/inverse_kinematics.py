@@ -20,7 +20,7 @@ from numpy.typing import ArrayLike
 
 from ..errors import InvalidInput
 from ..limits import JointLimits
-from ..spatial import as_pose, pose_inverse, rotation_angle
+from ..spatial import as_pose, pose_inverse, rotation_angle, wrap_angle
 from ..validation import FloatArray
 from . import numeric_ik
 from .arguments import JointArguments, frozen
@@ -63,7 +63,7 @@ def fit_turns(q: FloatArray, revolute: np.ndarray, limits: JointLimits, near: Fl
     if not revolute.any():
         return q
     qr = q[..., revolute]
-    qr = qr - _TWO_PI * np.round(qr / _TWO_PI)
+    qr = wrap_angle(qr)  # canonical (−π, π] before any shift toward `near` or the limits
     if near is not None:
         nr = near[..., revolute]
         qr = qr + _TWO_PI * np.round((nr - qr) / _TWO_PI)

@@ -14,6 +14,7 @@ Examples
 True
 """
 
+from .angles import BRANCH_CUT_TOL, angle_difference, wrap_angle
 from .axis_angle import (
     axis_angle_to_matrix,
     matrix_to_axis_angle,
@@ -50,6 +51,9 @@ from .position import (
 from .rotation import as_rotation, orthonormalize, rotation_angle, rotx, roty, rotz, skew
 
 __all__ = [
+    "BRANCH_CUT_TOL",
+    "angle_difference",
+    "wrap_angle",
     "Configuration",
     "GIMBAL_TOL",
     "POSITION_FIELDS",

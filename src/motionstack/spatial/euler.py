@@ -16,6 +16,7 @@ from scipy.spatial.transform import Rotation
 from ..errors import InvalidInput
 from ..validation import FloatArray
 from ._checks import ORTHONORMAL_ATOL, check_trailing
+from .angles import wrap_angle
 from .rotation import as_rotation
 
 __all__ = [
@@ -121,7 +122,7 @@ def zyz_angles(R: FloatArray) -> FloatArray:
     A = np.where(regular, np.arctan2(r23, r13), np.where(up, sum_ac, diff_ac))
     C = np.where(up, sum_ac - A, A - diff_ac)
     C = np.where(regular, C, 0.0)
-    C = (C + np.pi) % (2.0 * np.pi) - np.pi
+    C = wrap_angle(C)
     return np.stack([A, B, C], axis=-1)
 
 
@@ -179,7 +180,7 @@ def zyx_angles(R: FloatArray) -> FloatArray:
     alpha = np.where(regular, np.arctan2(r21, r11), np.where(up, -diff, summ))
     gamma = np.where(up, diff + alpha, summ - alpha)
     gamma = np.where(regular, gamma, 0.0)
-    gamma = (gamma + np.pi) % (2.0 * np.pi) - np.pi
+    gamma = wrap_angle(gamma)
     return np.stack([alpha, beta, gamma], axis=-1)
 
 
