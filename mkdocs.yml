@@ -26,6 +26,9 @@ markdown_extensions:
   - pymdownx.highlight
   - pymdownx.superfences
 
+hooks:
+  - docs/hooks/cli_reference.py
+
 plugins:
   - search
   - mkdocstrings:
@@ -34,14 +37,29 @@ plugins:
         python:
           paths: [src]
           options:
+            docstring_style: numpy
+            docstring_section_style: table
+            filters: public
+            show_submodules: false
             show_source: false
             show_root_heading: true
+            show_root_full_path: true
+            show_symbol_type_heading: true
+            show_symbol_type_toc: true
             heading_level: 2
             members_order: source
-            docstring_style: sphinx
             merge_init_into_class: true
+            show_if_no_docstring: false
             show_signature_annotations: true
             separate_signature: true
+            signature_crossrefs: false
+            summary:
+              attributes: true
+              functions: true
+              classes: true
+              modules: false
+            extensions:
+              - docs/hooks/griffe_rst.py:ReSTisms
 
 nav:
   - Home: index.md
@@ -77,7 +95,24 @@ nav:
       - Samples: formats/samples.md
   - Reference:
       - Command line: reference/cli.md
-      - Python API: reference/api/index.md
+      - Python API:
+          - Overview: reference/api/index.md
+          - motionstack (top level): reference/api/motionstack.md
+          - spatial: reference/api/spatial.md
+          - limits: reference/api/limits.md
+          - timing: reference/api/timing.md
+          - joint: reference/api/joint.md
+          - robot: reference/api/robot.md
+          - cartesian: reference/api/cartesian.md
+          - dynamics: reference/api/dynamics.md
+          - plan: reference/api/plan.md
+          - mobile: reference/api/mobile.md
+          - optimize: reference/api/optimize.md
+          - program: reference/api/program.md
+          - execute: reference/api/execute.md
+          - io: reference/api/io.md
+          - viz: reference/api/viz.md
+          - batch: reference/api/batch.md
   - Theory:
       - Overview: theory/index.md
       - Point-to-point laws and scaling: theory/laws-and-scaling.md
