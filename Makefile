@@ -1,31 +1,39 @@
 # motionstack — two commands on a fresh clone: `make demo` and `make test`.
+# Each creates .venv and installs what it needs: the demo the package and its report, the
+# tests the test tools, the peers they compare with and the documentation tools on top.
 PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
-STAMP  := $(VENV)/.installed
+DEMO_STAMP := $(VENV)/.installed-demo
+TEST_STAMP := $(VENV)/.installed-test
+# pytest workers: one per core (pytest-xdist); `make test JOBS=1` runs in one process.
+JOBS ?= auto
 
-.PHONY: install demo test test-all bench lint clean
+.PHONY: install kernels demo test test-all docs bench lint clean
 
-$(STAMP): pyproject.toml
-	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+$(BIN)/python:
+	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e '.[test]'
-	@touch $(STAMP)
 
-install: $(STAMP)
-
-# numba's on-disk cache (cache=True) keys each compiled function on its own source file
-# only: after an edit or a pull, a kernel in an unchanged file would keep the old code of
-# the kernels it calls. Any change under src/ therefore clears the cache (recompiled once).
-NUMBA_STAMP := $(VENV)/.numba-cache-clean
-$(NUMBA_STAMP): $(shell find src -name '*.py') | $(STAMP)
-	@find src \( -name '*.nbi' -o -name '*.nbc' \) -delete
+$(DEMO_STAMP): pyproject.toml | $(BIN)/python
+	$(BIN)/python -m pip install --quiet -e '.[report]'
 	@touch $@
+
+$(TEST_STAMP): pyproject.toml $(DEMO_STAMP)
+	$(BIN)/python -m pip install --quiet -e '.[test]'
+	@touch $@
+
+# numba's compiled kernels, cached on disk: rebuilt only when a hash of the kernel sources
+# (not a file's date) changes, so every clone and every upgrade compiles them once, here.
+kernels: $(DEMO_STAMP)
+	@$(BIN)/python tools/kernels.py
+
+install: kernels
 
 # The main job: the lecture's `pack` program on a PUMA 560 for three cycles from its home
 # pose, both input branches taken (good, bad, good part), with samples, events, a figure and
 # the HTML report in demo-output/.
-demo: $(STAMP) $(NUMBA_STAMP)
+demo: kernels
 	@mkdir -p demo-output
 	$(BIN)/motionstack run examples/programs/pack.pdl --robot puma560 \
 	  --positions examples/programs/pack_positions.yaml --io examples/programs/pack_io.yaml \
@@ -34,17 +42,24 @@ demo: $(STAMP) $(NUMBA_STAMP)
 	@echo "report: demo-output/pack_report.html (self-contained; open it in a browser)"
 	$(BIN)/python examples/kinematic_scaling.py --out demo-output
 
-test: $(STAMP) $(NUMBA_STAMP)
-	$(BIN)/python -m pytest -q
+# The default set (slow tests excluded, a representative case of each kept), in parallel
+# and in random order (pytest-randomly prints the seed; `-p randomly -p "randomly_seed=N"`
+# replays an order).
+test: $(TEST_STAMP) kernels
+	$(BIN)/python -m pytest -q -n $(JOBS)
 
-test-all: $(STAMP) $(NUMBA_STAMP)
-	$(BIN)/python -m pytest -m ''
+test-all: $(TEST_STAMP) kernels
+	$(BIN)/python -m pytest -q -n $(JOBS) -m ''
 
-bench: $(STAMP) $(NUMBA_STAMP)
+docs: $(TEST_STAMP)
+	$(BIN)/mkdocs build --strict --quiet
+
+bench: $(TEST_STAMP) kernels
 	@for f in bench/*.py; do echo "== $$f"; $(BIN)/python $$f || exit 1; done
 
-lint: $(STAMP)
-	$(BIN)/ruff check src tests bench examples
+lint: $(TEST_STAMP)
+	$(BIN)/ruff check src tests bench examples tools
 
 clean:
-	rm -rf $(VENV) demo-output .pytest_cache .hypothesis
+	rm -rf $(VENV) demo-output site .pytest_cache .hypothesis
+	find src \( -name '*.nbi' -o -name '*.nbc' \) -delete
