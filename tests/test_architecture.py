@@ -24,7 +24,7 @@ MAY_IMPORT: dict[str, set[str]] = {
     "robot": {"spatial", "limits"},
     "cartesian": {"spatial", "timing", "limits"},
     "dynamics": {"robot", "timing", "joint"},
-    "plan": {"robot", "spatial", "dynamics"},
+    "plan": {"robot", "spatial", "dynamics", "io"},   # scene files are read by io's one safe YAML loader
     "mobile": {"timing", "spatial", "dynamics"},
     "optimize": {"robot", "cartesian"},
     "program": {"spatial"},

@@ -55,7 +55,7 @@ goal: {pose: [0.3, -0.3, 0.4, 0, 3.14159, 0]}
      "`obstacles[0].cone`: unknown shape"),
     ("space: {bounds: [[0, 1], [0, 1]]}\nstart: [0.1, 0.5, 3]\ngoal: [0.9, 0.5]\n", "`start`: expected 2 values, got 3"),
     ("space: {bounds: [[0, 1], [0, 1]]}\nstart: [0.1, 1.5]\ngoal: [0.9, 0.5]\n", "`start[1]` = 1.5 lies outside"),
-    ("space: {bounds: [[0, 1], [0, 1]]}\nstart: [0.1, 0.5]\ngoal: [0.9, 0.5]\ngoal: [0.9, 0.4]\n", "line 4: duplicate key 'goal'"),
+    ("space: {bounds: [[0, 1], [0, 1]]}\nstart: [0.1, 0.5]\ngoal: [0.9, 0.5]\ngoal: [0.9, 0.4]\n", "line 4, column 1: duplicate key 'goal' (first on line 3)"),
     ("robot: r2d2\nstart: [0]\ngoal: [0]\n", "unknown robot 'r2d2'"),
     ("start: [0]\ngoal: [0]\n", "needs `space"),
     ("space: {bounds: [[0, 1], [0, 1]]\n", "not valid YAML"),

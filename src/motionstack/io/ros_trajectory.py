@@ -40,7 +40,7 @@ from .atomic import atomic_path
 from .json_samples import MAX_SAMPLE_TEXT_BYTES
 from .sample_table import SampleTable
 from .text_file import display_path, read_text_file
-from .yaml_stream import load_yaml_events
+from .yaml_loader import load_yaml_events
 
 __all__ = ["read_samples_ros", "write_samples_ros"]
 

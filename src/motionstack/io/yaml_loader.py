@@ -1,6 +1,18 @@
-"""The one safe YAML loader for motionstack's input files (positions, I/O scripts, limits).
+"""The one safe YAML loader for motionstack's input files (positions, I/O scripts, limits,
+scenes, batch jobs, ROS trajectories).
 
-What it refuses, and why (hand-written tables never need these, and each is a way a
+Two ways in, with the same refusals and the same messages:
+
+- :func:`read_yaml_file` / :func:`load_yaml_document` (and :func:`load_yaml_text`): plain
+  data with the line and column of every value, scalars resolved (numbers, booleans, …).
+  For hand-written files.
+- :func:`load_yaml_events`: plain data built straight from libyaml's event stream, about
+  20× faster, scalars **not** resolved (a plain scalar is a ``str``, a quoted one a
+  :class:`Quoted`, so the caller converts a whole column of numbers in one vectorised
+  step and can tell ``'0.5'`` from ``0.5``). For large machine-written files (a
+  10 000-point ROS trajectory is 450 000 YAML events, ~35 s to compose).
+
+What both refuse, and why (hand-written tables never need these, and each is a way a
 hostile or careless file costs unbounded time or memory, or silently changes meaning):
 
 - **aliases** (``*name``): refused altogether, so a kilobyte "billion laughs" file cannot
@@ -8,18 +20,21 @@ hostile or careless file costs unbounded time or memory, or silently changes mea
 - **duplicate keys** in one mapping (YAML lets the last silently win): refused with the
   line and column of the repeated key and the line of the first.
 - **nesting deeper than** :data:`MAX_DEPTH` levels: a one-line error, never a
-  ``RecursionError``; **more than** :data:`MAX_NODES` values (a long line of numbers takes
-  PyYAML about 12 µs per value to compose).
-- **files larger than** :data:`~motionstack.io.text_file.MAX_TEXT_BYTES`.
-- non-scalar mapping keys, and every tag the safe loader does not know (no host object is
-  ever built).
+  ``RecursionError``.
+- **oversized input**: files larger than :data:`~motionstack.io.text_file.MAX_TEXT_BYTES`
+  (the sample files read with :func:`load_yaml_events` are bounded by their own byte
+  limit and the sample budget instead); and in :func:`load_yaml_document`, more than
+  :data:`MAX_NODES` values (a long line of numbers takes PyYAML about 12 µs per value to
+  compose).
+- non-scalar mapping keys, more than one document, and every tag the safe loader does not
+  know (no host object is ever built).
 
-What it adds: YAML 1.2 floats without a dot or with an unsigned exponent (``1e308``,
-``1.5e3``) are numbers, not the strings YAML 1.1 makes of them. Everything else follows
-PyYAML's safe schema (``ON``/``OFF``/``yes``/``no`` are booleans).
+What :func:`load_yaml_document` adds: YAML 1.2 floats without a dot or with an unsigned
+exponent (``1e308``, ``1.5e3``) are numbers, not the strings YAML 1.1 makes of them.
+Everything else follows PyYAML's safe schema (``ON``/``OFF``/``yes``/``no`` are booleans).
 
 Errors are :class:`~motionstack.errors.InvalidInput`, one line, naming the file, line and
-column; quoted input is cut to 80 characters.
+column and what to do; quoted input is cut to 80 characters.
 """
 
 from __future__ import annotations
@@ -37,7 +52,8 @@ from ..errors import InvalidInput
 from ..program.quoting import short_repr
 from .text_file import display_path, read_text_file
 
-__all__ = ["MAX_DEPTH", "MAX_NODES", "YamlDocument", "load_yaml_document", "load_yaml_text", "read_yaml_file"]
+__all__ = ["MAX_DEPTH", "MAX_NODES", "Quoted", "YamlDocument", "load_yaml_document", "load_yaml_events",
+           "load_yaml_text", "read_yaml_file"]
 
 #: Deepest accepted nesting of collections (a positions file needs 3).
 MAX_DEPTH = 16
@@ -54,6 +70,32 @@ _FLOAT_12 = re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)[eE][-+]?
 
 _MAP = "tag:yaml.org,2002:map"
 _SEQ = "tag:yaml.org,2002:seq"
+
+
+# ---- the refusals' messages, one wording for both readers ------------------------------------
+
+def _alias_message(anchor: str) -> str:
+    return f"YAML aliases are not allowed (*{short_repr(anchor, 40)[1:-1]}); write the value out"
+
+
+def _depth_message() -> str:
+    return f"nesting is deeper than {MAX_DEPTH} levels; flatten the data (no motionstack file needs more)"
+
+
+def _duplicate_message(key: Any, first_line: int | None) -> str:
+    first = f" (first on line {first_line})" if first_line is not None else ""
+    return f"duplicate key {short_repr(key)}{first}; each key may appear once"
+
+
+def _tag_message(tag: str) -> str:
+    return f"the tag {short_repr(tag, 60)} is not supported here; remove it"
+
+
+_KEY_MESSAGE = "mapping keys must be plain values (names or numbers)"
+
+
+def _at(mark: yaml.Mark | None) -> str:
+    return f", line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
 
 
 class _Refused(Exception):
@@ -78,8 +120,7 @@ class _Checks(yaml.composer.Composer):
     def compose_node(self, parent: Node | None, index: Any) -> Node | None:
         if self.check_event(yaml.AliasEvent):
             event = self.peek_event()
-            raise _Refused(f"YAML aliases are not allowed (*{short_repr(event.anchor, 40)[1:-1]}); "
-                           "write the value out", event.start_mark)
+            raise _Refused(_alias_message(event.anchor), event.start_mark)
         self._nodes += 1
         if self._nodes > MAX_NODES:
             raise _Refused(f"more than {MAX_NODES:,} values; this is not a hand-written motionstack file",
@@ -87,7 +128,7 @@ class _Checks(yaml.composer.Composer):
         self._depth += 1
         try:
             if self._depth > MAX_DEPTH:
-                raise _Refused(f"nesting is deeper than {MAX_DEPTH} levels", self.peek_event().start_mark)
+                raise _Refused(_depth_message(), self.peek_event().start_mark)
             return super().compose_node(parent, index)
         finally:
             self._depth -= 1
@@ -188,18 +229,17 @@ def _mark(node: Node) -> tuple[int, int]:
 def _build(loader: _Loader, node: Node, path: Path_, doc: YamlDocument) -> Any:
     doc.marks[path] = _mark(node)
     if isinstance(node, MappingNode | SequenceNode) and node.tag not in (_MAP, _SEQ):
-        raise _Refused(f"the tag {short_repr(node.tag, 60)} is not supported here; remove it", node.start_mark)
+        raise _Refused(_tag_message(node.tag), node.start_mark)
     if isinstance(node, MappingNode):
         loader.flatten_mapping(node)  # merge keys (<<) with inline mappings
         out: dict[Any, Any] = {}
         first: dict[Any, tuple[int, int]] = {}
         for key_node, value_node in node.value:
             if not isinstance(key_node, ScalarNode):
-                raise _Refused("mapping keys must be plain values (names or numbers)", key_node.start_mark)
+                raise _Refused(_KEY_MESSAGE, key_node.start_mark)
             key = _scalar(loader, key_node)
             if key in out:
-                raise _Refused(f"duplicate key {short_repr(key)} (first on line {first[key][0]}); "
-                               "each key may appear once", key_node.start_mark)
+                raise _Refused(_duplicate_message(key, first[key][0]), key_node.start_mark)
             first[key] = _mark(key_node)
             doc.key_marks[path + (key,)] = _mark(key_node)
             out[key] = _build(loader, value_node, path + (key,), doc)
@@ -265,10 +305,15 @@ def load_yaml_document(text: str, origin: str) -> YamlDocument:
                 _parse(_PyLoader, text, origin)
             except yaml.YAMLError as again:
                 exc = again
-        mark = getattr(exc, "problem_mark", None)
-        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
-        problem = getattr(exc, "problem", None) or str(exc)
-        raise InvalidInput(f"{origin} is not valid YAML{where}: {_message(problem)}") from None
+        raise _syntax_error(origin, exc) from None
+
+
+def _syntax_error(origin: str, exc: yaml.YAMLError) -> InvalidInput:
+    """``"<origin> is not valid YAML at line L, column C: <problem>"``."""
+    mark = getattr(exc, "problem_mark", None)
+    where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
+    problem = getattr(exc, "problem", None) or str(exc)
+    return InvalidInput(f"{origin} is not valid YAML{where}: {_message(problem)}")
 
 
 def _parse(cls: type, text: str, origin: str) -> YamlDocument:
@@ -279,9 +324,7 @@ def _parse(cls: type, text: str, origin: str) -> YamlDocument:
         node = loader.get_single_node()
         data = None if node is None else _build(loader, node, (), doc)
     except _Refused as exc:
-        mark = exc.mark
-        where = f", line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
-        raise InvalidInput(f"{origin}{where}: {exc.message}") from None
+        raise InvalidInput(f"{origin}{_at(exc.mark)}: {exc.message}") from None
     except RecursionError:  # pragma: no cover - MAX_DEPTH keeps the composer far from the limit
         raise InvalidInput(f"{origin}: nesting is too deep") from None
     finally:
@@ -322,3 +365,109 @@ def read_yaml_file(path: str | os.PathLike[str], what: str) -> YamlDocument:
         As :func:`~motionstack.io.text_file.read_text_file` and :func:`load_yaml_document`.
     """
     return load_yaml_document(read_text_file(path, what), f"{what} {display_path(path)}")
+
+
+# ---- large machine-written files: plain data from the event stream ---------------------------
+
+_EventLoader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+class Quoted(str):
+    """A quoted YAML scalar from :func:`load_yaml_events` (always a string, never a number)."""
+
+    __slots__ = ()
+
+
+def load_yaml_events(text: str, origin: str) -> Any:
+    """Plain data (dicts, lists, unresolved scalars) of one YAML document, or None if empty.
+
+    The fast reader for large machine-written files (see the module docstring): a plain
+    scalar is a ``str`` (``None`` never: an empty plain scalar is ``""``), a quoted one a
+    :class:`Quoted`; the caller resolves numbers. The same refusals and messages as
+    :func:`load_yaml_document`; the size of ``text`` is the caller's to bound.
+
+    Raises
+    ------
+    InvalidInput
+        Not YAML, an alias, a duplicate key, too deep, a tag, a non-scalar key or several
+        documents — one line with the line and column.
+
+    Examples
+    --------
+    >>> load_yaml_events("a: [1, '2']", "example")
+    {'a': ['1', '2']}
+    >>> load_yaml_events("a: 1\\na: 2", "example")
+    Traceback (most recent call last):
+    ...
+    motionstack.errors.InvalidInput: example, line 2, column 1: duplicate key 'a' (first on line 1); each key may appear once
+    """
+    if not isinstance(text, str):
+        raise InvalidInput(f"{origin}: YAML text must be a str, got {type(text).__name__}")
+    stack: list[Any] = []     # open containers; a dict's pending key sits beside it
+    keys: list[Any] = []
+    lines: list[dict[str, int] | None] = []   # a mapping's key -> line of the key (for messages)
+    root: Any = None
+    documents = 0
+    try:
+        for event in yaml.parse(text, Loader=_EventLoader):
+            kind = type(event)
+            if kind is yaml.ScalarEvent:
+                if event.tag is not None and not (event.implicit[0] or event.implicit[1]):
+                    raise _Refused(_tag_message(event.tag), event.start_mark)
+                value: Any = event.value if not event.style else Quoted(event.value)  # plain: None or ""
+            elif kind is yaml.MappingStartEvent or kind is yaml.SequenceStartEvent:
+                if event.tag is not None and not event.implicit:
+                    raise _Refused(_tag_message(event.tag), event.start_mark)
+                if len(stack) >= MAX_DEPTH:
+                    raise _Refused(_depth_message(), event.start_mark)
+                value = {} if kind is yaml.MappingStartEvent else []
+            elif kind is yaml.MappingEndEvent or kind is yaml.SequenceEndEvent:
+                stack.pop()
+                keys.pop()
+                lines.pop()
+                continue
+            elif kind is yaml.AliasEvent:
+                raise _Refused(_alias_message(event.anchor), event.start_mark)
+            elif kind is yaml.DocumentStartEvent:
+                documents += 1
+                if documents > 1:
+                    raise _Refused("more than one YAML document; keep one (remove the `---` line)",
+                                   event.start_mark)
+                continue
+            else:
+                continue
+            if not stack:
+                root = value
+            else:
+                top = stack[-1]
+                if type(top) is list:
+                    top.append(value)
+                elif keys[-1] is None:       # this value is a key
+                    if type(value) is not str and type(value) is not Quoted:
+                        raise _Refused(_KEY_MESSAGE, event.start_mark)
+                    key = str(value)
+                    seen = lines[-1]
+                    if key in top:
+                        raise _Refused(_duplicate_message(key, seen.get(key) if seen else None), event.start_mark)
+                    if seen is not None:
+                        seen[key] = event.start_mark.line + 1
+                    keys[-1] = key
+                else:
+                    top[keys[-1]] = value
+                    keys[-1] = None
+            if type(value) is dict or type(value) is list:
+                stack.append(value)
+                keys.append(None)
+                lines.append({} if type(value) is dict else None)
+    except _Refused as exc:
+        raise InvalidInput(f"{origin}{_at(exc.mark)}: {exc.message}") from None
+    except yaml.YAMLError as first:
+        exc_: yaml.YAMLError = first
+        if _EventLoader is not yaml.SafeLoader and len(text) <= _RETRY_CHARS:
+            try:  # the pure-Python parser's marks point where the problem was seen
+                for _ in yaml.parse(text, Loader=yaml.SafeLoader):
+                    pass
+            except yaml.YAMLError as again:
+                exc_ = again
+        raise _syntax_error(origin, exc_) from None
+    return root

@@ -24,7 +24,7 @@ Arm scene (m, rad; obstacles in the world frame)::
     start: {joints: [0, -1.2, 1.2, 0, 1.57, 0]}
     goal: {pose: [0.4, 0.3, 0.4, 0, 3.14159, 0], config: "S E"}   # x, y, z m; ZYZ A, B, C rad
 
-The file is read with ``yaml.safe_load``; duplicate keys are refused.
+The file is read with :mod:`motionstack.io.yaml_loader` (aliases, duplicate keys and deep nesting are refused).
 """
 
 from __future__ import annotations
@@ -34,9 +34,10 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
 from ..errors import InvalidInput, MotionError, Unreachable
+from ..io.text_file import read_text_file
+from ..io.yaml_loader import YamlDocument, load_yaml_document
 from ..robot import MODEL_NAMES, Robot, load
 from ..spatial import position_to_pose
 from .obstacles import CBall, CBox, CPolygon, WBox, WCylinder, WMesh, WSphere, pose_from_xyz_rpy
@@ -47,31 +48,20 @@ __all__ = ["read_scene", "scene_from_data"]
 _TOP = ("name", "space", "robot", "urdf", "tip", "link_radius", "margin", "obstacles", "start", "goal")
 _SHAPES_C = ("box", "sphere", "polygon")
 _SHAPES_W = ("box", "sphere", "cylinder", "mesh")
-_MAX_BYTES = 5_000_000
 
 
 class _Locator:
     """Line numbers of the fields of a composed YAML document (1-based)."""
 
-    def __init__(self, origin: str, root: yaml.Node | None) -> None:
+    def __init__(self, origin: str, doc: YamlDocument | None) -> None:
         self.origin = origin
-        self.root = root
+        self.marks = doc.marks if doc is not None else {}
 
     def line(self, path: tuple[Any, ...]) -> int | None:
-        node = self.root
-        best = None if node is None else node.start_mark.line + 1
-        for key in path:
-            if isinstance(node, yaml.MappingNode):
-                nxt = next((v for k, v in node.value if k.value == key), None)
-            elif isinstance(node, yaml.SequenceNode) and isinstance(key, int) and key < len(node.value):
-                nxt = node.value[key]
-            else:
-                nxt = None
-            if nxt is None:
-                break
-            node = nxt
-            best = node.start_mark.line + 1
-        return best
+        for n in range(len(path), -1, -1):   # the value at `path`, or its nearest located ancestor
+            if tuple(path[:n]) in self.marks:
+                return self.marks[tuple(path[:n])][0]
+        return None
 
     def fail(self, path: tuple[Any, ...], message: str) -> InvalidInput:
         line = self.line(path)
@@ -80,45 +70,15 @@ class _Locator:
         return InvalidInput(f"{where}: `{field}`: {message}" if field else f"{where}: {message}")
 
 
-def _check_duplicates(node: yaml.Node | None, loc: _Locator) -> None:
-    stack = [node] if node is not None else []
-    while stack:
-        n = stack.pop()
-        if isinstance(n, yaml.MappingNode):
-            seen: set[Any] = set()
-            for k, v in n.value:
-                if k.value in seen:
-                    raise InvalidInput(f"{loc.origin}, line {k.start_mark.line + 1}: duplicate key {k.value!r}")
-                seen.add(k.value)
-                stack.append(v)
-        elif isinstance(n, yaml.SequenceNode):
-            stack.extend(n.value)
-
-
 def read_scene(path: str | os.PathLike[str]) -> Scene:
     """Read and validate a scene file (see module docstring)."""
     p = Path(os.fspath(path))
-    try:
-        if p.stat().st_size > _MAX_BYTES:
-            raise InvalidInput(f"scene file {str(p)!r} is larger than {_MAX_BYTES} bytes")
-        text = p.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise InvalidInput(f"cannot read scene file {str(p)!r}: {exc.strerror}") from exc
-    return _from_text(text, origin=str(p), base_dir=p.parent)
+    return _from_text(read_text_file(p, "scene file"), origin=str(p), base_dir=p.parent)
 
 
 def _from_text(text: str, *, origin: str, base_dir: Path) -> Scene:
-    try:
-        root = yaml.compose(text, Loader=yaml.SafeLoader)
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f", line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
-        problem = getattr(exc, "problem", None) or str(exc)
-        raise InvalidInput(f"{origin}{where}: not valid YAML: {problem}") from exc
-    loc = _Locator(origin, root)
-    _check_duplicates(root, loc)
-    return _build(data, loc, base_dir)
+    doc = load_yaml_document(text, origin)
+    return _build(doc.data, _Locator(origin, doc), base_dir)
 
 
 def scene_from_data(data: Any, *, origin: str = "<scene>", base_dir: Path | None = None) -> Scene:
