@@ -1,4 +1,4 @@
-"""Orientation interpolation between rotations (REFERENCE §5; 000 pp. 91–96).
+"""Orientation interpolation between rotations ([Rocco, pp. 91–94]).
 
 Interpolating the columns of rotation matrices breaks orthonormality, so every method
 here interpolates a parameterisation instead. Each interpolator maps a path parameter

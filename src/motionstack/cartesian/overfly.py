@@ -1,4 +1,4 @@
-"""Over-fly: concatenating two motions without stopping at the corner (REFERENCE §5; 004 §5.6).
+"""Over-fly: concatenating two motions without stopping at the corner ([Niku, §5.6]).
 
 From A to C via B at constant speed ``v1`` on AB and ``v2`` on BC, the transition has
 constant acceleration for ``ΔT``:
@@ -137,7 +137,7 @@ def overfly(
 
     Examples
     --------
-    The worked example of 004 (REFERENCE §5):
+    The worked example of [Niku, §5.6]:
 
     >>> tr = overfly([3, 3], [1, 9], [8, 9], 1.0, 2.0, depart=3.0)
     >>> tr.duration, tr.land_distance, tr.depart_point.round(4).tolist(), tr.land_point.tolist()
@@ -196,7 +196,7 @@ def blend(
 
 class OverflownPoses:
     """Two pose trajectories over-flown: the second starts ``overlap`` seconds before the
-    first ends and their motions superpose (Cartesian over-fly, REFERENCE §5).
+    first ends and their motions superpose (Cartesian over-fly, [Niku, §5.6]).
 
     Position ``p = p_A(t) + p_B(τ) − p_B(0)`` with ``τ = t − (T_A − overlap)`` (so velocity,
     acceleration and jerk add); rotation ``R = ΔR_B(τ)·R_A(t)`` with ``ΔR_B = R_B(τ)·R_B(0)ᵀ``;

@@ -1,4 +1,4 @@
-"""Geometric Cartesian paths with arc-length parameterisation (REFERENCE §5; 000 pp. 83–90).
+"""Geometric Cartesian paths with arc-length parameterisation ([Rocco, pp. 83–90]).
 
 A path is geometry without time: ``p(s)`` for ``s ∈ [0, length]`` (m), with its first and
 second derivatives with respect to ``s`` (``p′`` is the unit tangent, ``p″ = κ·n``) and its
@@ -277,7 +277,7 @@ class QuadraticBlend(_PathBase):
     """Quadratic Bézier ``P0 → (control P1) → P2`` by arc length: the over-fly corner trace.
 
     With ``P1`` the corner B, ``P0`` the departure A′ and ``P2`` the landing C′, this is the
-    path of the constant-acceleration transition of REFERENCE §5. Arc length by 24-point
+    path of the constant-acceleration transition of [Niku, §5.6]. Arc length by 24-point
     Gauss–Legendre quadrature and its inverse by Newton's method (both vectorised).
     """
 

@@ -1,4 +1,4 @@
-"""The robot pose ruled surface (seed 002 §3, REFERENCE §10).
+"""The robot pose ruled surface ([ZhaChen, §3]).
 
 A pose is two points on the tool axis: the tool point ``P = r1(t)`` and a second point
 ``Q = r2(t)``; the orientation vector is ``Φ = r2 − r1``. As the pose moves, the segment
@@ -12,9 +12,9 @@ It gives points, the area with an error bound, and the change ratios dA/dt, d²A
 and converts to and from pose trajectories.
 
 Area element. The true area element is ``|∂r/∂t × ∂r/∂λ| = |(ṙ1 + λΦ̇) × Φ|``
-(``form="geometric"``, the default); the seed writes ``|ṙ1 + λΦ̇|·|Φ|`` (eq. 11,
+(``form="geometric"``, the default); the source writes ``|ṙ1 + λΦ̇|·|Φ|`` (eq. 11,
 ``form="source"``). The two agree when the motion is perpendicular to the tool axis
-(a planar strip, a helicoid, the seed's planar example); the source form over-counts
+(a planar strip, a helicoid, the source's planar example); the source form over-counts
 otherwise. Both are integrated exactly in λ (the integrand is the square root of a
 quadratic in λ) and adaptively in t (:func:`scipy.integrate.quad`).
 """
@@ -166,7 +166,7 @@ class PoseRuledSurface:
 
     Notes
     -----
-    Seed 002 eqs. (2)–(3), (10)–(13); REFERENCE §10.
+    [ZhaChen, §3, eqs. 2–3, 10–13].
 
     Examples
     --------
@@ -252,7 +252,7 @@ class PoseRuledSurface:
         return a, b, scale, (ad, bd, scale_d)
 
     def dA_dt(self, t: ArrayLike, *, form: str = "geometric") -> FloatArray:
-        """First change ratio ``dA/dt = ∫₀¹ |(ṙ1 + λΦ̇) × Φ| dλ`` (seed eq. 12), shape (N,) or float.
+        """First change ratio ``dA/dt = ∫₀¹ |(ṙ1 + λΦ̇) × Φ| dλ`` ([ZhaChen, eq. 12]), shape (N,) or float.
 
         Exact in λ (closed form). Units: m² per unit of the curve parameter.
         """
@@ -264,7 +264,7 @@ class PoseRuledSurface:
         return float(val[0]) if scalar else val
 
     def d2A_dt2(self, t: ArrayLike, *, form: str = "geometric") -> FloatArray:
-        """Second change ratio ``d²A/dt²`` (seed eq. 13), shape (N,) or float.
+        """Second change ratio ``d²A/dt²`` ([ZhaChen, eq. 13]), shape (N,) or float.
 
         ``∫₀¹ (a + λb)·(ȧ + λḃ) / |a + λb| dλ`` by 24-point Gauss–Legendre in λ (a, b the
         vectors of :meth:`dA_dt`), plus the ``d|Φ|/dt`` term of the source form; where

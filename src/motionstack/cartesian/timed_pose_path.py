@@ -10,7 +10,7 @@ speed over its limit, the whole timing is stretched uniformly (kinematic scaling
 ÷k, accelerations ÷k², jerks ÷k³) and ``time_scale`` reports ``k``.
 
 ``ṗ = p′(s)·ṡ``, ``p̈ = p″(s)·ṡ² + p′(s)·s̈``, ``p⃛ = p‴(s)·ṡ³ + 3·p″(s)·ṡ·s̈ + p′(s)·s⃛``
-(REFERENCE §5).
+([Niku, §5.6]).
 """
 
 from __future__ import annotations

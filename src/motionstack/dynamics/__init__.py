@@ -1,8 +1,8 @@
 """Dynamics in the timing: path dynamics, dynamic scaling, time-optimal path parameterisation.
 
 - :func:`path_dynamics` — ``τ = a(s)·s̈ + b(s)·ṡ² + c(s)`` along a joint path (RNEA).
-- :func:`scale_uniform`, :func:`scale_variable` — the seed's dynamic scaling of a timed
-  trajectory (REFERENCE §3): one stretch ``k`` for the whole motion, or a slowdown only
+- :func:`scale_uniform`, :func:`scale_variable` — the source's dynamic scaling of a timed
+  trajectory ([Rocco, pp. 57–62]): one stretch ``k`` for the whole motion, or a slowdown only
   where torque saturates.
 - :func:`time_optimal` — TOPP-RA reachability analysis with velocity, acceleration,
   torque (and torque–speed curves), TCP speed and jerk limits, verified at every 1 ms

@@ -1,4 +1,4 @@
-"""Actuator torque–speed curves as a constraint (004 §5.8: the motor's torque falls with speed).
+"""Actuator torque–speed curves as a constraint ([Niku, §5.8]: the motor's torque falls with speed).
 
 Per joint the admissible torque is ``U₀`` up to the knee speed ``ω_k`` and falls linearly
 to zero at ``ω_max``:  ``|τ| + κ·max(|q̇| − ω_k, 0) ≤ U₀`` with ``κ = U₀/(ω_max − ω_k)``.

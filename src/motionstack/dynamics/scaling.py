@@ -1,4 +1,4 @@
-"""Dynamic scaling of a timed trajectory (REFERENCE §3, seed 000 pp. 57–62).
+"""Dynamic scaling of a timed trajectory ([Rocco, pp. 57–62]).
 
 Along ``q(σ(t))`` the torques are ``τ = α(σ)σ̈ + β(σ)σ̇² + γ(σ)``; a linear time scaling
 ``θ = k·t`` (travel time ``kT``) divides ``σ̇²`` and ``σ̈`` by ``k²`` and leaves the gravity
@@ -9,7 +9,7 @@ term ``γ = g`` alone, so
 and the torques of every candidate ``k`` follow from one evaluation of the dynamics.
 
 - :func:`scale_uniform`: the smallest ``k ≥ 1`` with ``|g + (τ − g)/k²| ≤ U`` everywhere
-  (without gravity this is the seed's ``k² = max(1, max|τ₁|/U₁, max|τ₂|/U₂)``); at least
+  (without gravity this is the source's ``k² = max(1, max|τ₁|/U₁, max|τ₂|/U₂)``); at least
   one torque then touches its limit.
 - :func:`scale_variable`: slow down only where torque saturates. The trajectory is read
   as a path with parameter ``s`` = its own time; the time-optimal timing of that path
@@ -153,7 +153,7 @@ def scale_uniform(traj: Trajectory, robot: Any, *, torque: ArrayLike | None = No
     >>> fast = identity_timing(JointPath(CubicSpline([0.0, 0.3], [[0.0, 0.0], [1.5, -1.0]],
     ...                                              bc_type="clamped")))
     >>> res = scale_uniform(fast, robot)
-    >>> k2 = np.max(np.abs(res.tau) / robot.limits.torque)   # the seed's rule without gravity
+    >>> k2 = np.max(np.abs(res.tau) / robot.limits.torque)   # the source's rule without gravity
     >>> bool(np.isclose(res.k ** 2, k2)), round(float(np.max(np.abs(res.scaled_torques()) / 20.0)), 9)
     (True, 1.0)
     """

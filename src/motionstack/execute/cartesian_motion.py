@@ -1,4 +1,4 @@
-"""The pose trajectory of a program's LINEAR or CIRCULAR motion (REFERENCE §5).
+"""The pose trajectory of a program's LINEAR or CIRCULAR motion ([Rocco, pp. 83–94]).
 
 From the configuration the previous motion ends in: a straight line, an arc through the
 ``VIA`` position, or a rotation on the spot, with the orientation interpolated by slerp

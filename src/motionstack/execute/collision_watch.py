@@ -1,4 +1,4 @@
-"""A scene beside a run: every controller sample checked for collision (issue 13).
+"""A scene beside a run: every controller sample checked for collision.
 
 ``run --scene FILE`` / ``run_program(..., scene=…)``: the obstacles of a
 :class:`~motionstack.plan.Scene` are checked against the robot at every 1 ms sample of

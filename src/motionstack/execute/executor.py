@@ -371,7 +371,7 @@ class _Executor:
         return seg
 
     def _cartesian_overfly(self, prev: Segment, move: ins.Move) -> bool:
-        """MOVEFLY between two Cartesian motions: superpose them in Cartesian space (REFERENCE §5)."""
+        """MOVEFLY between two Cartesian motions: superpose them in Cartesian space ([Niku, §5.6])."""
         second = self._plan_pose(move)
         if second is None:
             return False

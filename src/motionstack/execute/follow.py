@@ -1,6 +1,6 @@
 """Following a Cartesian pose trajectory with a robot: the lower half of the controller chain.
 
-REFERENCE §1: the generator samples the pose trajectory at its rate (default 10 ms), each
+[Rocco, pp. 95–97]: the generator samples the pose trajectory at its rate (default 10 ms), each
 sample is inverted (closed form, keeping the start's configuration branch, nearest by
 whole turns to the previous sample; numeric DLS seeded with the previous sample when the
 robot has no closed form), the joint points are micro-interpolated to the controller rate
@@ -33,7 +33,7 @@ from .micro_interpolation import JointSpline, micro_interpolate
 
 __all__ = ["FollowResult", "follow", "SINGULARITY_EPS"]
 
-SINGULARITY_EPS = 1e-3  # condition index below which a sample counts as singular (REFERENCE §6)
+SINGULARITY_EPS = 1e-3  # condition index below which a sample counts as singular ([ZhaChen, §3.3.1])
 _MAX_RESCALES = 4
 _RETIME_GRID = 400  # grid intervals of the time-optimal re-timing along the path
 _RETIME_MARGIN = 0.97  # its velocity limits ×0.97, accelerations ×0.97² (a 3 % time margin)

@@ -1,4 +1,4 @@
-"""AL ``via`` motions: a joint-space cubic spline through via points (004 §5.7)."""
+"""AL ``via`` motions: a joint-space cubic spline through via points ([Niku, §5.7])."""
 
 from __future__ import annotations
 
@@ -18,7 +18,7 @@ __all__ = ["plan_joint_vias"]
 def plan_joint_vias(robot: Robot, q0: FloatArray, move: ins.Move, lim: JointLimits) -> Segment:
     """The segment of a joint ``move`` through its via points from ``q0``: a cubic spline.
 
-    Durations follow 004 §5.7: without any, the spline is timed within ``lim``; with a
+    Durations follow [Niku, §5.7]: without any, the spline is timed within ``lim``; with a
     total ``duration`` it is split in proportion to each piece's own minimum time; a
     ``first_duration`` fixes the first piece (the rest share what remains of the total).
 

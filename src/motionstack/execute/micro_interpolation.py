@@ -1,6 +1,6 @@
 """Micro-interpolation: from generator points (e.g. 10 ms) to the controller rate (e.g. 1 ms).
 
-REFERENCE §1: the trajectory generator emits joint points at a fixed rate; the axis
+[Rocco, pp. 95–97]: the trajectory generator emits joint points at a fixed rate; the axis
 controllers need set-points at a faster one. We join the generator points with a cubic
 spline (continuous position, velocity and acceleration — the "continuous-acceleration
 scheme"), clamped to the given end velocities, and sample it at the controller rate.

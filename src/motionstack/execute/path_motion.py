@@ -1,4 +1,4 @@
-"""Planned joint paths executed like program motions (issue 13).
+"""Planned joint paths executed like program motions.
 
 A path from :mod:`motionstack.plan` — or any ``(n, dof)`` waypoints — becomes one motion:
 each straight edge is a jerk-limited rest-to-rest motion shared by all joints

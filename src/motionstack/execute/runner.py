@@ -1,4 +1,4 @@
-"""Running a robot program off-line: the whole controller chain of REFERENCE §1.
+"""Running a robot program off-line: the whole controller chain of [Rocco, pp. 95–97].
 
 program text → parse → interpret (against positions and simulated I/O) → motion
 instructions → trajectory generator (joint laws; Cartesian lines/arcs inverted at the

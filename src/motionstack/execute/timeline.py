@@ -3,7 +3,7 @@
 Each motion is planned on its own as a rest-to-rest joint trajectory (Cartesian ones
 through :func:`~motionstack.execute.follow`). A ``MOVEFLY`` segment overlaps the next one:
 the next starts before this one ends and the joint *displacements* add up during the
-overlap (velocity superposition — the overlapping-profiles principle of 000 p. 80 applied
+overlap (velocity superposition — the overlapping-profiles principle of [Rocco, p. 80] applied
 to whole motions), so the robot passes near the fly point without stopping. The overlap is
 the shorter of the first motion's deceleration and the second's acceleration, halved until
 the joint limits hold on the overlap.

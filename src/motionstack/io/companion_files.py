@@ -1,5 +1,5 @@
 """Companion files of a program: the one discovery rule that ``motionstack run`` and
-:func:`motionstack.execute.run_program` share (issue 10 #13).
+:func:`motionstack.execute.run_program` share.
 
 For a program file ``DIR/STEM.pdl`` (or ``.al``):
 

@@ -1,4 +1,4 @@
-"""The limits file (YAML): per-joint limits for robots whose model lacks some (issue 10 #4).
+"""The limits file (YAML): per-joint limits for robots whose model lacks some.
 
 One list per field, one value per joint, in SI (rad or m based), every field optional::
 

@@ -1,6 +1,6 @@
 """Linear segments with parabolic blends (LSPB) through via points.
 
-000 p. 81, 004 §5.5.4 (after Craig, *Introduction to Robotics*, §7.3). Straight segments
+[Rocco, p. 81], [Niku, §5.5.4] (after Craig, *Introduction to Robotics*, §7.3). Straight segments
 join the knots; around each via point a parabola of constant acceleration ``±a_j`` blends
 one slope into the next, centred on the via time. The path passes *near*, not through,
 the via points: at the via time the position differs by ``a·w²/8`` (``w`` the blend
@@ -15,10 +15,10 @@ width). Per joint ``j``, with durations ``T_k`` and displacements ``h_k``:
 
 With two knots it is the symmetric trapezoid, ``w = (T − √(T² − 4|h|/a))/2``.
 
-**Exact via points** (004 Fig. 5.9): to pass *through* a via point ``B``, two pseudo via
+**Exact via points** ([Niku, Fig. 5.9]): to pass *through* a via point ``B``, two pseudo via
 points ``D`` and ``E`` are placed on a straight line through ``B`` at ``t_B ∓ δ``
 (``δ`` a quarter of the shorter adjacent segment), with the line's slope from the sign
-rule of 000 p. 69 (the mean of the adjacent slopes, or 0 where the motion reverses).
+rule of [Rocco, p. 69] (the mean of the adjacent slopes, or 0 where the motion reverses).
 The LSPB through the augmented knots then has ``B`` on the straight part between the
 blends at ``D`` and ``E``, provided those blends are at most ``2δ`` wide.
 """
@@ -134,7 +134,7 @@ def default_blend_acceleration(knots: Knots, *, exact_via: bool = False) -> Floa
 
 
 def exact_via_knots(t: FloatArray, q: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
-    """Augmented knots with pseudo via points D, E around each via point (004 Fig. 5.9).
+    """Augmented knots with pseudo via points D, E around each via point ([Niku, Fig. 5.9]).
 
     Returns
     -------
@@ -169,7 +169,7 @@ def lspb(knots: Knots, accel: FloatArray, *, exact_via: bool = False) -> tuple[P
     accel : ndarray, shape (dof,)
         Blend acceleration magnitude per joint, rad/s², > 0.
     exact_via : bool
-        Pass exactly through the via points (004 Fig. 5.9 pseudo via points).
+        Pass exactly through the via points ([Niku, Fig. 5.9] pseudo via points).
 
     Returns
     -------

@@ -1,6 +1,6 @@
 """Point-to-point polynomials with boundary states: cubic (q, q̇) and quintic (q, q̇, q̈).
 
-REFERENCE §2. Over a given duration the coefficients are closed form
+[Niku, §5.5.1–5.5.2]. Over a given duration the coefficients are closed form
 (:mod:`motionstack.timing.polynomials`). With limits the shortest duration is searched:
 the peaks are not monotonic in ``T`` when the boundary velocities are non-zero, so a
 geometric grid finds the first feasible duration and bisection refines below it. The

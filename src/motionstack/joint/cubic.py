@@ -1,13 +1,13 @@
 """Piecewise cubics through the knots with given (or heuristic) knot velocities.
 
-000 pp. 67–70, REFERENCE §4. On segment ``k`` (local time ``τ ∈ [0, T_k]``) the cubic
+[Rocco, pp. 67–70]. On segment ``k`` (local time ``τ ∈ [0, T_k]``) the cubic
 meets position and velocity at both knots:
 
 ``a0 = q_k``, ``a1 = v_k``, ``a2 = (3(q_{k+1} − q_k)/T_k − 2v_k − v_{k+1})/T_k``,
 ``a3 = (2(q_k − q_{k+1})/T_k + v_k + v_{k+1})/T_k²``.
 
 Position and velocity are continuous; acceleration jumps at the knots. When only the
-positions are given, the knot velocities follow the sign rule of 000 p. 69:
+positions are given, the knot velocities follow the sign rule of [Rocco, p. 69]:
 ``v_1 = v_n = 0`` and, inside, ``v_k = 0`` where the slope changes sign, else the mean of
 the two adjacent slopes ``R_k = (q_k − q_{k−1})/(t_k − t_{k−1})``.
 """
@@ -50,14 +50,14 @@ def cubic_coefficients(t: FloatArray, q: FloatArray, v: FloatArray) -> FloatArra
 
 
 def heuristic_velocities(t: FloatArray, q: FloatArray) -> FloatArray:
-    """Knot velocities by the sign rule of 000 p. 69, shape (n, dof), rad/s.
+    """Knot velocities by the sign rule of [Rocco, p. 69], shape (n, dof), rad/s.
 
     ``v_1 = v_n = 0``; inside, ``v_k = 0`` if ``sign(R_k) ≠ sign(R_{k+1})`` else
     ``(R_k + R_{k+1})/2``, with ``R_k`` the slope of the segment ending at knot ``k``.
 
     Examples
     --------
-    The worked example of REFERENCE §4 (degrees): slopes 5, −10, 7.5, 5 °/s.
+    The worked example of [Rocco, p. 70] (degrees): slopes 5, −10, 7.5, 5 °/s.
 
     >>> heuristic_velocities(np.array([0., 2, 4, 8, 10]), np.array([[10.], [20], [0], [30], [40]])).ravel()
     array([0.  , 0.  , 0.  , 6.25, 0.  ])

@@ -3,8 +3,7 @@
 :func:`interpolate` takes knots ``(t_k, q_k)`` and a method name and returns an
 :class:`~motionstack.joint.interpolated.InterpolatedTrajectory` (a
 :class:`~motionstack.Trajectory` backed by a
-:class:`~motionstack.timing.PiecewisePolynomial`). 000 pp. 63–82, 004 §5.4–5.5,
-REFERENCE §4.
+:class:`~motionstack.timing.PiecewisePolynomial`). [Rocco, pp. 63–82], [Niku, §5.4–5.5].
 
 ========== ====================================================== ===================
 method     what                                                   through the points
@@ -89,12 +88,12 @@ def interpolate(
         Method options (an unknown one raises):
 
         * ``cubic``: ``velocities`` (n, dof) rad/s — knot velocities; default the sign
-          rule of 000 p. 69.
+          rule of [Rocco, p. 69].
         * ``spline``: ``bc`` ∈ {"clamped", "natural", "periodic"} (default clamped);
           ``v_start``, ``v_end`` (dof,) rad/s for clamped ends (default 0).
         * ``lspb``: ``acceleration`` (dof,) rad/s² — blend acceleration per joint
           (default ``limits.acceleration``, else twice the smallest that fits);
-          ``exact_via`` (bool) — pass through the via points (004 Fig. 5.9).
+          ``exact_via`` (bool) — pass through the via points ([Niku, Fig. 5.9]).
         * ``tvp``: ``accel_time`` s — common ramp time (times given only);
           ``acceleration`` (dof,) rad/s² — bound that sets the ramp time (default
           ``limits.acceleration``).
@@ -131,7 +130,7 @@ def interpolate(
 
     Examples
     --------
-    The worked example of REFERENCE §4 (000 pp. 65–79), in degrees:
+    The worked example of [Rocco, pp. 65–79], in degrees:
 
     >>> import numpy as np
     >>> traj = interpolate(np.radians([10, 20, 0, 30, 40]), "spline", times=[0, 2, 4, 8, 10])
@@ -282,7 +281,7 @@ def _build(method: str, knots: Knots, spec: dict[str, Any], lim: JointLimits | N
         return InterpolatedTrajectory(method, pp, knots, condition_number=cond)
     if method == "cubic":
         pp, v = piecewise_cubic(knots, spec["velocities"])
-        rule = "given" if spec["velocities"] is not None else "sign rule (000 p. 69)"
+        rule = "given" if spec["velocities"] is not None else "sign rule ([Rocco, p. 69])"
         return InterpolatedTrajectory(method, pp, knots, parameters={"velocities": v, "velocity_rule": rule})
     if method == "spline":
         pp, _ = cubic_spline(knots, spec["bc"], spec["v_start"], spec["v_end"])

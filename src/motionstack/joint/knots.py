@@ -1,6 +1,6 @@
 """Knots of a multi-point trajectory: validated knot times and points.
 
-Every multi-point method (000 pp. 63–82, REFERENCE §4) starts from the same data, ``n``
+Every multi-point method ([Rocco, pp. 63–82]) starts from the same data, ``n``
 points ``q_k`` (one row per knot, one column per joint) reached at times ``t_k``. This
 module turns user input into that form once, with errors that name the argument, the knot
 index and the value.

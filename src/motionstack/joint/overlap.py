@@ -1,11 +1,11 @@
 """Overlapping trapezoidal velocity profiles (TVP) through via points.
 
-000 p. 82 (after Siciliano et al., *Robotics*, §4.2.2). A chain of rest-to-rest
+[Rocco, p. 82] (after Siciliano et al., *Robotics*, §4.2.2). A chain of rest-to-rest
 trapezoidal moves would stop at every via point; instead each next move starts before the
 previous one ends, and the velocities add up (superposition): during the overlap one
 profile ramps down while the next ramps up, so the robot does not stop, and it passes
 near, not through, the via points. Every move is a symmetric trapezoid, synchronised over
-the joints (one duration ``D_k`` and one ramp time ``τ_k`` per move, 004 §5.4).
+the joints (one duration ``D_k`` and one ramp time ``τ_k`` per move, [Niku, §5.4]).
 
 Timing:
 

@@ -1,6 +1,6 @@
 """Pass states at waypoints that make a jerk-limited motion through them near time-optimal.
 
-A motion through waypoints is a chain of state-to-state segments (issue 16): segment ``i``
+A motion through waypoints is a chain of state-to-state segments: segment ``i``
 goes from waypoint ``i`` with pass state ``(v_i, a_i)`` to waypoint ``i + 1`` with
 ``(v_{i+1}, a_{i+1})``, synchronised and time-optimal
 (:func:`~motionstack.timing.state_sync.batch_durations`). The total time is the sum of

@@ -1,8 +1,8 @@
 """One polynomial of degree n − 1 through all n knots (Vandermonde system).
 
-000 pp. 64–67, REFERENCE §4. ``q(t) = a_0 + a_1 t + … + a_{n−1} t^{n−1}`` solves
+[Rocco, pp. 64–67]. ``q(t) = a_0 + a_1 t + … + a_{n−1} t^{n−1}`` solves
 ``T a = Q`` with ``T`` the Vandermonde matrix of the knot times. All derivatives are
-continuous, but the system becomes ill-conditioned as ``n`` grows (000 p. 66 tabulates
+continuous, but the system becomes ill-conditioned as ``n`` grows ([Rocco, p. 66] tabulates
 the condition number for equally spaced times on [0, 1]: 15.1 for n = 3, 98.87 for 4,
 686.4 for 5, 4924 for 6, 1.519·10⁷ for 10), changing one point changes the whole curve,
 and the curve oscillates between the knots.
@@ -41,7 +41,7 @@ def warn_if_ill_conditioned(cond: float, n: int, *, stacklevel: int = 2) -> bool
     warnings.warn(
         f"polynomial: the Vandermonde system of {n} knots has condition number {cond:.3g} "
         f"(> {COND_WARN:.0e}), so the coefficients and the passage through the points are "
-        "unreliable — hint: use method 'spline' (000 p. 66)",
+        "unreliable — hint: use method 'spline' ([Rocco, p. 66])",
         IllConditioned,
         stacklevel=stacklevel + 1,
     )
@@ -70,7 +70,7 @@ def vandermonde_polynomial(knots: Knots) -> tuple[PiecewisePolynomial, float]:
 
     Examples
     --------
-    Equally spaced knots on [0, 1] reproduce the table of 000 p. 66:
+    Equally spaced knots on [0, 1] reproduce the table of [Rocco, p. 66]:
 
     >>> from motionstack.joint.knots import Knots
     >>> _, cond = vandermonde_polynomial(Knots(np.linspace(0, 1, 5), np.zeros((5, 1))))

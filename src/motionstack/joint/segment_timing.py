@@ -2,10 +2,10 @@
 
 When knot times are omitted, each segment first gets the duration of the fastest
 rest-to-rest trapezoidal move under the velocity and acceleration limits, the slowest
-joint setting it for all (joints synchronised, 004 §5.4 "normalized movements"). The
+joint setting it for all (joints synchronised, [Niku, §5.4] "normalized movements"). The
 chosen method then builds its curve through the points, and the whole timing is scaled
 uniformly, ``T_k → s·T_k``, to the smallest ``s`` whose curve respects every limit
-(kinematic scaling, REFERENCE §2 and 000 "kinematic scaling"). For laws that are
+(kinematic scaling, [Rocco, pp. 50–56]). For laws that are
 invariant under time scaling (spline with zero end velocities, heuristic cubics, the
 single polynomial, 3-5-3, 4-3-4) a scaling by ``s`` divides velocities by ``s`` and
 accelerations by ``s²``, so one step of ``s ← s·max(r_v, √r_a, ∛r_j)`` is exact; for the

@@ -1,6 +1,6 @@
 """Cubic splines through the knots: continuous position, velocity and acceleration.
 
-000 pp. 71–79, REFERENCE §4. Unknown knot velocities solve the tridiagonal, diagonally
+[Rocco, pp. 71–79]. Unknown knot velocities solve the tridiagonal, diagonally
 dominant system obtained from continuity of acceleration at the inner knots,
 
 ``T_{k+1} v_k + 2(T_k + T_{k+1}) v_{k+1} + T_k v_{k+2}
@@ -9,7 +9,7 @@ dominant system obtained from continuity of acceleration at the inner knots,
 then every segment is the cubic of :func:`~motionstack.joint.cubic.cubic_coefficients`.
 End conditions:
 
-* ``clamped`` — assigned end velocities ``v_start``, ``v_end`` (default 0; 000 p. 76);
+* ``clamped`` — assigned end velocities ``v_start``, ``v_end`` (default 0; [Rocco, p. 76]);
 * ``natural`` — zero end accelerations: ``2v_1 + v_2 = 3R_1``, ``v_{n−1} + 2v_n = 3R_{n−1}``;
 * ``periodic`` — first point equal to the last, velocity and acceleration continuous
   across the wrap: a cyclic tridiagonal system, solved with two banded solves and the
@@ -93,7 +93,7 @@ def spline_velocities(
 
     Examples
     --------
-    The worked example of REFERENCE §4 (000 p. 79), degrees, zero end velocities:
+    The worked example of [Rocco, p. 79], degrees, zero end velocities:
 
     >>> t = np.array([0., 2, 4, 8, 10]); q = np.array([[10.], [20], [0], [30], [40]])
     >>> np.round(spline_velocities(t, q).ravel(), 4)

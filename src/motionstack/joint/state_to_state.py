@@ -1,4 +1,4 @@
-"""Point-to-point double-S motion from any start state to any target state (issue 16).
+"""Point-to-point double-S motion from any start state to any target state.
 
 The entry is :func:`~motionstack.joint.point_to_point` with ``v0``/``a0``/``v1``/``a1``
 and law ``double_s``; this module turns its validated :class:`MotionSpec` into the

@@ -1,6 +1,6 @@
 """Three-segment trajectories: 3-5-3 and 4-3-4 (lift-off, travel, set-down).
 
-004 §5.5.5 (after Fu, Gonzalez and Lee, *Robotics: Control, Sensing, Vision and
+[Niku, §5.5.5] (after Fu, Gonzalez and Lee, *Robotics: Control, Sensing, Vision and
 Intelligence*, §4.4). Four knots — start, lift-off, set-down, goal — are joined by three
 polynomials of the named degrees: 3-5-3 uses cubics at the ends and a quintic in the
 middle; 4-3-4 uses quartics at the ends and a cubic in the middle. Both have 14

@@ -1,6 +1,6 @@
 """Minimum travel time of a cubic spline under velocity and acceleration limits.
 
-000 p. 80, REFERENCE §4 "spline travel time": choose the segment durations ``T_k`` that
+[Rocco, p. 80] ("spline travel time"): choose the segment durations ``T_k`` that
 minimise ``T = Σ T_k`` subject to ``|q̇(t)| ≤ v_max`` and ``|q̈(t)| ≤ a_max`` at every
 instant — a nonlinear programme with a linear cost.
 
@@ -150,7 +150,7 @@ def min_time_spline(
 
     Notes
     -----
-    000 p. 80. The optimiser is local; the answer is never slower than the best uniform
+    [Rocco, p. 80]. The optimiser is local; the answer is never slower than the best uniform
     scaling of the reference spline, which is also returned.
 
     Examples

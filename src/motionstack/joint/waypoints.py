@@ -1,4 +1,4 @@
-"""Jerk-limited motion through intermediate waypoints, near time-optimal (issue 16).
+"""Jerk-limited motion through intermediate waypoints, near time-optimal.
 
 The motion is a chain of synchronised time-optimal state-to-state segments
 (:func:`~motionstack.timing.state_motion.plan_state_to_state`): every joint passes

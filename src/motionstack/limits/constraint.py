@@ -13,7 +13,7 @@ quantity                      uniform scale for a peak ratio ``r``
 velocity (joint or TCP)       ``k = r``
 acceleration                  ``k = √r``
 jerk                          ``k = ∛r``
-torque                        smallest ``k`` with ``|g + (τ − g)/k²| ≤ U`` (REFERENCE §3)
+torque                        smallest ``k`` with ``|g + (τ − g)/k²| ≤ U`` ([Rocco, pp. 57–62])
 position                      none (a stretch does not move the path): ``k = ∞``
 ============================  =====================================================
 

@@ -246,7 +246,7 @@ class JointPositionConstraint(Constraint):
 class JointTorqueConstraint(Constraint):
     """``|τᵢ| ≤ Uᵢ`` with τ from the robot's inverse dynamics along the samples.
 
-    The uniform scale follows the gravity-aware rule of REFERENCE §3: a stretch by ``k``
+    The uniform scale follows the gravity-aware rule for [Rocco, pp. 57–62]: a stretch by ``k``
     turns ``τ`` into ``g + (τ − g)/k²``, so the smallest ``k`` is found in closed form per
     sample and joint; it is ``inf`` where the gravity torque alone exceeds the limit.
 
@@ -308,7 +308,7 @@ class JointTorqueConstraint(Constraint):
 
 
 def uniform_torque_scale(tau: FloatArray, g: FloatArray, limit: FloatArray) -> float:
-    """Smallest ``k ≥ 1`` with ``|g + (τ − g)/k²| ≤ U`` everywhere (REFERENCE §3), or ``inf``.
+    """Smallest ``k ≥ 1`` with ``|g + (τ − g)/k²| ≤ U`` everywhere ([Rocco, pp. 57–62], with gravity), or ``inf``.
 
     With ``x = 1/k²`` each sample and joint is linear in ``x``; where ``d = τ − g ≠ 0`` the
     bound is ``x ≤ (sign(d)·U − g)/d``, feasible for some ``x > 0`` only if ``|g| < U``.

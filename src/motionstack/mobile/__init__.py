@@ -1,7 +1,7 @@
 """Wheeled mobile robots: models, accessibility, flat-output planning, timing, tracking.
 
 A sibling flow to the arm pipeline (ARCHITECTURE.md): model → plan (flat outputs) →
-timing → track → result. REFERENCE §9; seed 001.
+timing → track → result. [Chowdhury].
 """
 
 from .accessibility import (

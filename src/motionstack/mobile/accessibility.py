@@ -9,7 +9,7 @@ distribution is then involutive). By Frobenius's theorem the ``k = n − m`` Pfa
 constraints are all holonomic (integrable) iff the rank equals ``m``; the system is
 completely nonholonomic (controllable, since driftless) iff the rank is ``n``.
 
-001 (question 3) finds rank 3 for the unicycle, 4 for the car-like vehicle (front- or
+[Chowdhury, Q. 3] finds rank 3 for the unicycle, 4 for the car-like vehicle (front- or
 rear-driven) and 3 for the rhombic-like vehicle.
 
 Examples

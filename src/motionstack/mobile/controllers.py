@@ -1,6 +1,6 @@
 """Tracking controllers: input–output linearisation with an offset point, and pure pursuit.
 
-**Input–output linearisation** (REFERENCE §9, 001 question 5.4). The position (x, y) has a
+**Input–output linearisation** ([Chowdhury, Q. 5.4]). The position (x, y) has a
 singular decoupling matrix, so the output is a point ahead of the vehicle:
 
 * unicycle-like: ``z = (x + b cos θ, y + b sin θ)``, ``ż = A(θ)(v, ω)``, det A = b;

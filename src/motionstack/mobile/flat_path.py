@@ -2,9 +2,9 @@
 
 For the unicycle and the car-like vehicle the position (x, y) is a flat output: the heading,
 the steering angle and the inputs follow from x(s), y(s) and their derivatives
-(REFERENCE §9, 001 question 5):
+([Chowdhury, Q. 5]):
 
-* the cubic of REFERENCE §9, ``x(s) = s³x_f − (s−1)³x_i + α_x s²(s−1) + β_x s(s−1)²``
+* the cubic of [Chowdhury, Q. 5.1], ``x(s) = s³x_f − (s−1)³x_i + α_x s²(s−1) + β_x s(s−1)²``
   (the same for y) with ``α_x = k_f cos θ_f − 3x_f``, ``β_x = k_i cos θ_i + 3x_i``,
   ``α_y = k_f sin θ_f − 3y_f``, ``β_y = k_i sin θ_i + 3y_i``, so that
   ``(x′, y′)(0) = k_i (cos θ_i, sin θ_i)`` and ``(x′, y′)(1) = k_f (cos θ_f, sin θ_f)``;
@@ -189,7 +189,7 @@ def _config(model: VehicleModel, name: str, q: ArrayLike) -> FloatArray:
 
 
 def _cubic(pi: FloatArray, pf: FloatArray, ti: FloatArray, tf: FloatArray) -> FloatArray:
-    """Power coefficients (4, 2) of REFERENCE §9's cubic with end tangents ti, tf (already × k)."""
+    """Power coefficients (4, 2) of the cubic of [Chowdhury, Q. 5.1] with end tangents ti, tf (already × k)."""
     alpha = tf - 3.0 * pf
     beta = ti + 3.0 * pi
     s3 = np.array([0, 0, 0, 1.0])
@@ -232,7 +232,7 @@ def plan_path(
     reverse : bool
         Drive backwards (k_i, k_f negated, ṽ < 0).
     degree : {3, 5}, optional
-        3: REFERENCE §9's cubic (end headings imposed). 5: also the end steering angles.
+        3: the cubic of [Chowdhury, Q. 5.1] (end headings imposed). 5: also the end steering angles.
         Default 5 for cars, 3 otherwise.
 
     Returns
@@ -271,7 +271,7 @@ def plan_path(
     if degree is None:
         degree = 5 if model.has_steering else 3
     if degree not in (3, 5):
-        raise InvalidInput(f"`degree` must be 3 (cubic, REFERENCE §9) or 5 (quintic, end steering imposed), got {degree!r}")
+        raise InvalidInput(f"`degree` must be 3 (cubic, [Chowdhury, Q. 5.1]) or 5 (quintic, end steering imposed), got {degree!r}")
     sigma = -1.0 if reverse else 1.0
     ti = sigma * ki * np.array([np.cos(qi[2]), np.sin(qi[2])])
     tf = sigma * kf * np.array([np.cos(qf[2]), np.sin(qf[2])])

@@ -1,6 +1,6 @@
 """Wheeled-vehicle kinematic models q̇ = G(q)·u and their Pfaffian constraints A(q)·q̇ = 0.
 
-Four families (REFERENCE §9, 001 question 3):
+Four families ([Chowdhury, Q. 3]):
 
 =================  ===================  =============  ==========================================
 model              configuration q      inputs u       G(q) columns g1, g2
@@ -20,7 +20,7 @@ The rhombic-like vehicle (RLV) has a steerable wheel at the front and one at the
 forbid sideways motion of the centre; rolling without slipping of the steered wheels then
 forces coordinated steering φ_r = −φ_f with tan φ_f = a·ω/v. Summing the two steered-wheel
 constraints gives the centre's constraint ẋ sin θ − ẏ cos θ = 0, so (x, y, θ) obeys a
-unicycle-like model with two input fields (accessibility rank 3, as computed in 001);
+unicycle-like model with two input fields (accessibility rank 3, as computed in [Chowdhury, Q. 3]);
 :meth:`RhombicLike.steering_angles` recovers the wheel angles and speeds.
 
 Examples

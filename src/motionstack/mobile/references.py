@@ -1,6 +1,6 @@
 """Reference motions for tracking: a point zd(t) in the plane with żd(t) and z̈d(t).
 
-The four references of 001 (question 5.5) — line, ellipse, circle, sinusoid — in closed
+The four references of [Chowdhury, Q. 5.5] — line, ellipse, circle, sinusoid — in closed
 form, and any planned :class:`MobileTrajectory` or sampled motion (a cubic spline through
 the samples). Units: m, s. ``evaluate(t)`` is vectorised and clamps nothing: the analytic
 references are defined for every t; sampled ones hold their end point beyond their span.

@@ -1,6 +1,6 @@
 """Timing laws s(t) for a vehicle path under bounds on its inputs.
 
-Along a geometric path the inputs are ``v = ṽ(s)·ṡ`` and ``ω = ω̃(s)·ṡ`` (REFERENCE §9).
+Along a geometric path the inputs are ``v = ṽ(s)·ṡ`` and ``ω = ω̃(s)·ṡ`` ([Chowdhury, Q. 1]).
 
 * :func:`uniform_timing` — s = t/T with the shortest T that keeps |v| ≤ v_max,
   |ω| ≤ ω_max (and, when bounded, the yaw rate of a car, |v̇| ≤ a_max, |ω̇| ≤ α_max:

@@ -139,7 +139,7 @@ def plan_trajectory(
 ) -> MobileTrajectory:
     """Plan a flat-output path (:func:`plan_path`) and time it under ``bounds``.
 
-    ``timing="uniform"`` gives s = t/T with the shortest T (REFERENCE §9);
+    ``timing="uniform"`` gives s = t/T with the shortest T ([Chowdhury, Q. 1]);
     ``"optimal"`` the time-optimal non-uniform s(t). Raises what :func:`plan_path`,
     :func:`uniform_timing` and :func:`time_optimal_timing` raise.
     """

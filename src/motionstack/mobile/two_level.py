@@ -1,4 +1,4 @@
-"""Two-level control of a differential drive (001 question 1, REFERENCE §9).
+"""Two-level control of a differential drive ([Chowdhury, Q. 1]).
 
 High level: the input–output linearising law gives (v, ω), mapped to wheel-speed
 references ω_R* = (v + ωd/2)/r, ω_L* = (v − ωd/2)/r. Low level: one PID per wheel

@@ -1,12 +1,12 @@
-"""Pose-trajectory optimisation, coordination, polishing paths and template fitting (seed 002).
+"""Pose-trajectory optimisation, coordination, polishing paths and template fitting [ZhaChen].
 
 - :mod:`.indices`: manipulability, condition index, joint-range margins, torque ratios;
 - :func:`optimize_pose_trajectory`: polynomial or spline pose trajectories through knot
   poses minimising ∫∫ (1/W) dA and friends under joint and singularity constraints;
-- :func:`planar3r_example`: seed 002's Example 1; :func:`puma_welding_example`: Example 2;
+- :func:`planar3r_example`: Example 1 of [ZhaChen, §5.2]; :func:`puma_welding_example`: Example 2;
 - :mod:`.coordination`: the two base curves driven by arc length under motion laws;
 - :mod:`.polishing`: (X, Y, Z, A, B, C) path points from part and tool frames, spline motion;
-- :func:`fit_template`: optimal 2-D template fitting (seed eq. 32).
+- :func:`fit_template`: optimal 2-D template fitting ([ZhaChen, eq. 32]).
 """
 
 from .coordination import MOTION_LAWS, CoordinatedCurve, MotionLaw, coordinate, corresponding_points

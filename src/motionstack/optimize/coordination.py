@@ -1,4 +1,4 @@
-"""Coordination of the two base curves by arc length (seed 002 §5, eqs. 22–24).
+"""Coordination of the two base curves by arc length ([ZhaChen, §5, eqs. 22–24]).
 
 Each base curve is driven by its own arc length, ``l1(t)`` and ``l2(t)``, under a motion
 law σ(τ) (τ = t / T): both start together and arrive together, so corresponding points

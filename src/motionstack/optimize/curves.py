@@ -2,7 +2,7 @@
 
 A family has a basis ``B(u)`` on the normalised parameter ``u ∈ [0, 1]``: a coordinate is
 ``x(u) = B(u) · c`` with ``c`` its coefficients (ascending powers of u for polynomials,
-seed 002 eq. 17; control points for splines). Passing through knot values is a linear
+[ZhaChen, eq. 17]; control points for splines). Passing through knot values is a linear
 constraint ``B(u_i) c = x_i``; :class:`KnotInterpolation` solves it once as
 ``c = c_p + N z`` (a particular solution plus an orthonormal null-space basis), so an
 optimiser moves only the free parameters ``z`` and the knots hold to rounding error.

@@ -1,4 +1,4 @@
-"""Performance indices along a joint trajectory (seed 002 §3.3), vectorised over samples.
+"""Performance indices along a joint trajectory ([ZhaChen, §3.3]), vectorised over samples.
 
 - manipulability ``W = √det(J Jᵀ)`` (Yoshikawa; zero at singularities),
 - condition index ``σmin / σmax`` ∈ [0, 1] (Angeles; keep it ≥ ε),
@@ -108,7 +108,7 @@ class PerformanceIndices:
 
 def performance_indices(robot: Robot, q: ArrayLike, qd: ArrayLike | None = None, qdd: ArrayLike | None = None, *,
                         axes: Sequence[str] | str | None = None) -> PerformanceIndices:
-    """Every index of seed 002 §3.3 along joint samples.
+    """Every index of [ZhaChen, §3.3] along joint samples.
 
     Parameters
     ----------

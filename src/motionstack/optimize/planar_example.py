@@ -1,10 +1,10 @@
-"""Example 1 of seed 002 (§5.2, REFERENCE §10): a planar 3R arm's most dexterous short path.
+"""Example 1 of [ZhaChen, §5.2]: a planar 3R arm's most dexterous short path.
 
 Links l1 = l2 = 0.4 m, l3 = 0.2 m; the end point moves from (−0.4, 0.2) to (0.4, 0.2) m
 with the constant orientation θ1 + θ2 + θ3 = 3π/2 (tool pointing down, −π/2). The path
-P(u) = (Σ a_i uⁱ, Σ b_i uⁱ), u ∈ [0, 1], is a polynomial of order k (6 in the seed), and
+P(u) = (Σ a_i uⁱ, Σ b_i uⁱ), u ∈ [0, 1], is a polynomial of order k (6 in the source), and
 
-    F = π / (2 l1 l2) · ∫₀¹ |Ṗ| / |sin θ2| du                               (seed eq. 31)
+    F = π / (2 l1 l2) · ∫₀¹ |Ṗ| / |sin θ2| du                               ([ZhaChen, eq. 31])
 
 — the pose-ruled-surface objective ∫∫ (1/W) dA with W = l1 l2 |sin θ2| and the constant
 orientation vector Φ = (0, 0, −π/2), |Φ| = π/2 — is minimised subject to a0 = −0.4,
@@ -38,7 +38,7 @@ __all__ = ["PLANAR3R_LINKS", "SEED_COEFFICIENTS", "PublishedCheck", "check_publi
 PLANAR3R_LINKS = (0.4, 0.4, 0.2)
 P_START, P_END = (-0.4, 0.2), (0.4, 0.2)
 PHI = 3 * np.pi / 2                           # θ1 + θ2 + θ3 (≡ −π/2)
-#: Table 1 of seed 002 (a_1i, b_1i), i = 0..6, as published.
+#: Table 1 of [ZhaChen, §5.2] (a_1i, b_1i), i = 0..6, as published.
 SEED_COEFFICIENTS = {
     "x": [-0.4000, 0.7903, -0.0022, 0.1673, -0.2364, 0.07275, -0.0083],
     "y": [0.2000, 0.2770, -0.2544, 0.0483, -0.2511, 0.1826, -0.0023],
@@ -87,7 +87,7 @@ def planar3r_objective(coefficients: dict[str, list[float]] | FloatArray, *, ada
 
 @dataclass(frozen=True, slots=True)
 class PublishedCheck:
-    """The seed's Table 1 coefficients checked against the example's own constraints and objective."""
+    """The published Table 1 coefficients checked against the example's own constraints and objective."""
 
     residuals: dict[str, float]       # a0 + 0.4, b0 − 0.2, Σa − 0.4, Σb − 0.2 (m)
     end_point: tuple[float, float]    # P(1), m
@@ -187,12 +187,12 @@ def _robot_check(arm: Robot, c: FloatArray, n: int = 401) -> dict[str, float]:
 def planar3r_example(*, order: int = 6, method: str = "slsqp", starts: int = 20, seed: int = 0,
                      epsilon: float = _EPS, maxiter: int = 300,
                      progress: ProgressCallback | None = None) -> OptimizationResult:
-    """Solve Example 1 of seed 002 (see the module notes).
+    """Solve Example 1 of [ZhaChen, §5.2] (see the module notes).
 
     Parameters
     ----------
     order : int
-        Polynomial order k (the seed uses 6), ≥ 2.
+        Polynomial order k (the source uses 6), ≥ 2.
     method : {'slsqp', 'de'}
         Multi-start SLSQP (``starts`` seeded starts, the first the straight line) or
         differential evolution polished by SLSQP.
@@ -254,7 +254,7 @@ def planar3r_example(*, order: int = 6, method: str = "slsqp", starts: int = 20,
 
 
 def _phi_offset(basis: CurveBasis) -> FloatArray:
-    """Coefficients adding the constant orientation vector Φ = (0, 0, −π/2) (seed eq. 30)."""
+    """Coefficients adding the constant orientation vector Φ = (0, 0, −π/2) ([ZhaChen, eq. 30])."""
     off = np.zeros((3, basis.size))
     off[2, 0] = -np.pi / 2
     return off

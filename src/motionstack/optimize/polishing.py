@@ -1,4 +1,4 @@
-"""Robotic polishing paths (seed 002 §7.2): robot coordinates (X, Y, Z, A, B, C) of path points.
+"""Robotic polishing paths ([ZhaChen, §7.2]): robot coordinates (X, Y, Z, A, B, C) of path points.
 
 Four frames: A the world (global) frame, B the robot end-effector, C the tool (the
 polishing wheel, fixed in the world: ``T_world_tool``) and D a part frame built at each
@@ -8,7 +8,7 @@ holds the part). The part is in polishing position when D coincides with C, so
     T_world_ee · T_ee_part = T_world_tool   ⇒   T_world_ee = T_world_tool · (T_ee_part)⁻¹
 
 (transform inversion), and (X, Y, Z, A, B, C) are its translation and ZYZ Euler angles
-``R = Rz(A)·Ry(B)·Rz(C)`` (seed eq. 33). Between path points the robot moves on a cubic
+``R = Rz(A)·Ry(B)·Rz(C)`` ([ZhaChen, eq. 33]). Between path points the robot moves on a cubic
 spline through the poses (positions by a clamped cubic spline, rotations by a rotation
 spline), timed by chord length at a constant feed; :func:`polishing_trajectory` returns
 it as a :class:`~motionstack.cartesian.PoseTrajectory` for execution.
@@ -30,7 +30,7 @@ __all__ = ["PolishingTrajectory", "part_frames", "polishing_points", "polishing_
 
 
 def part_frames(points: ArrayLike, normals: ArrayLike, tangents: ArrayLike) -> FloatArray:
-    """Part frames D at contact points (seed §7.2 step 2): z along the surface normal, x along the feed.
+    """Part frames D at contact points ([ZhaChen, §7.2], step 2): z along the surface normal, x along the feed.
 
     Parameters
     ----------

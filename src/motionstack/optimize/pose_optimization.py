@@ -1,4 +1,4 @@
-"""Optimising a pose trajectory through knot poses on a robot (seed 002 §4).
+"""Optimising a pose trajectory through knot poses on a robot ([ZhaChen, §4]).
 
 The tool point P(u) and a second point on the tool axis Q(u) = P + d·z are curves of a
 :class:`~.curves.CurveBasis` on u = t / T ∈ [0, 1] through the knots' P_i and Q_i (exactly:
@@ -7,10 +7,10 @@ so that its z axis lies along Φ = Q − P. With ``free='position'`` only P is o
 the tool axis follows the SLERP. Each candidate is inverted on the robot (closed-form IK
 on the branch of the first knot, or numeric IK), and evaluated:
 
-- objectives (seed eqs. 19–21): ``surface`` F = ∫∫ (1/W) dA; ``position`` F = ∫ (1/W)|Ṗ| dt;
+- objectives ([ZhaChen, eqs. 19–21]): ``surface`` F = ∫∫ (1/W) dA; ``position`` F = ∫ (1/W)|Ṗ| dt;
   ``length`` ∫ |Ṗ| dt; ``area`` ∫∫ dA; ``jerk`` ∫ (|P⃛|² + |Q⃛|²) dt — 32-point
   Gauss–Legendre in u while optimising, adaptive quadrature for the reported value.
-  dA is the seed's element |Ṗ + λΦ̇|·|Φ| dλ dt (eq. 20, ``area_form='source'``, the
+  dA is the source's element |Ṗ + λΦ̇|·|Φ| dλ dt (eq. 20, ``area_form='source'``, the
   default): the true area element |(Ṗ + λΦ̇) × Φ| (``'geometric'``) vanishes for motion
   along the tool axis, so minimising it drives the tool along its own axis;
 - constraints on a uniform grid (joint derivatives by finite differences of the inverted

@@ -1,4 +1,4 @@
-"""Optimal template fitting of a 2-D section (seed 002 §7.1, eq. 32).
+"""Optimal template fitting of a 2-D section ([ZhaChen, §7.1, eq. 32]).
 
 A rigid template profile (design section) is carried onto measurement points by an
 x-shift, a y-shift and a rotation about a centre c:
@@ -28,7 +28,7 @@ from ..validation import FloatArray, as_float_array, as_positive_scalar
 
 __all__ = ["TABLE3_WEIGHTS", "TemplateFit", "fit_template", "profile_distances"]
 
-#: Table 3 of seed 002: weights of measure points 1–10 and of the height, per fitting pass.
+#: Table 3 of [ZhaChen, §7.1]: weights of measure points 1–10 and of the height, per fitting pass.
 TABLE3_WEIGHTS = {
     "convex": ([10.0, 2.0, 2.0, 2.0, 2.0, 1.0, 1.0, 1.0, 1.0, 1.0], 10.0),
     "concave": ([1.0, 1.0, 1.0, 1.0, 1.0, 2.0, 2.0, 2.0, 2.0, 10.0], 10.0),

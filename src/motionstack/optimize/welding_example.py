@@ -1,6 +1,6 @@
-"""Example 2 of seed 002 (§5.2): a PUMA 560 arc-welding pose path through knot poses.
+"""Example 2 of [ZhaChen, §5.2]: a PUMA 560 arc-welding pose path through knot poses.
 
-The seed tabulates optimised coefficients (Table 2) but not its knot poses, robot frame or
+[ZhaChen, §5.2] tabulates optimised coefficients (Table 2) but not its knot poses, robot frame or
 torch, so the example is rebuilt on our PUMA 560 model: three knot poses along a weld
 seam in front of the robot (the forward kinematics of three wrist-bent configurations,
 condition index ≥ 0.07), a torch axis 0.15 m long, 6 s of motion. The pose trajectory

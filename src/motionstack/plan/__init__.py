@@ -6,7 +6,7 @@
 * certified edges (:class:`Validity`): a bound on how far any robot point moves, against
   the distance to the obstacles, with bisection — never "the samples were free";
 * planners (:func:`plan`): ``rrt-connect``, ``rrt``, ``rrtstar``, ``prm``, ``lazy-prm``,
-  ``potential``, ``grid`` (001's potential-threshold planner), ``ompl:NAME``;
+  ``potential``, ``grid`` (the potential-threshold planner of [Chowdhury, Q. 4]), ``ompl:NAME``;
 * :class:`PlanResult` with a status (no truthiness), the path, its certified clearance,
   ``unwrap()`` and ``to_trajectory(limits)``.
 

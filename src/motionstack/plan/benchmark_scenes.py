@@ -1,4 +1,4 @@
-"""The three benchmark scenes of issue 13 (``bench/plan.py``, tests, examples).
+"""The three benchmark scenes (``bench/plan.py``, tests, examples).
 
 (a) :func:`narrow_passage_scene` — the unit square, a wall at x ∈ [0.48, 0.52] with a
 0.02-wide gap at y ∈ [0.79, 0.81], start (0.1, 0.5), goal (0.9, 0.5);

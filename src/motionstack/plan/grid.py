@@ -1,12 +1,12 @@
-"""The grid planner of seed 001 (question 4): potential values, a binary-searched
+"""The grid planner of [Chowdhury, Q. 4]: potential values, a binary-searched
 threshold and recursive midpoints.
 
-REFERENCE §8. On a grid of cells over the C-space bounds, every free cell gets
+On a grid of cells over the C-space bounds, every free cell gets
 
     U(c) = α / D(c, start) + α / D(c, end) − β / D(c, obstacles)
 
-The seed's text reads "U_Start + U_End U_Obs" (the operator is lost in extraction) and
-REFERENCE writes ``+ β/D(c,obs)``; we take the sign that makes its described behaviour
+The source's text reads "U_Start + U_End U_Obs" (the operator is lost in extraction) and
+a literal reading gives ``+ β/D(c,obs)``; we take the sign that makes its described behaviour
 true — a larger β keeps the path *farther* from obstacles, cells are preferred by a
 *high* value — i.e. obstacles lower the value. The planner binary-searches the largest
 threshold ``T`` for which the end is reachable from the start (breadth-first, here
@@ -41,7 +41,7 @@ _MAX_CELLS = 2_000_000
 
 def grid_potential(centres: FloatArray, a: FloatArray, b: FloatArray, d_obs: FloatArray, *,
                    alpha: float, beta: float, floor: float) -> FloatArray:
-    """001's cell values ``α/D(c,a) + α/D(c,b) − β/D(c,obs)``, distances floored at ``floor``."""
+    """The cell values of [Chowdhury, Q. 4], ``α/D(c,a) + α/D(c,b) − β/D(c,obs)``, distances floored at ``floor``."""
     da = np.maximum(np.linalg.norm(centres - a, axis=-1), floor)
     db = np.maximum(np.linalg.norm(centres - b, axis=-1), floor)
     return alpha / da + alpha / db - beta / np.maximum(d_obs, floor)
@@ -96,7 +96,7 @@ class _Grid:
 
 def grid_planner(problem: Problem, *, resolution: int | None = None, alpha: float = 1.0, beta: float = 1.0,
                  max_depth: int = 40) -> Outcome:
-    """001's grid planner (module docstring). ``resolution`` cells per axis (default 100 in
+    """The grid planner of [Chowdhury, Q. 4] (module docstring). ``resolution`` cells per axis (default 100 in
     2-D, 40 in 3-D); C-spaces of up to 4 dimensions."""
     if problem.dof > 4:
         raise InvalidInput(f"the grid planner handles C-spaces of up to 4 dimensions, this one has {problem.dof}")
@@ -130,7 +130,7 @@ def grid_planner(problem: Problem, *, resolution: int | None = None, alpha: floa
         m = mask.copy()
         m[ca] = m[cb] = True
         U = grid_potential(grid.centres, a, b, grid.d_obs, alpha=alpha, beta=beta, floor=grid.half_diag)
-        values = np.sort(U[m])[::-1]                     # descending: A of the seed's pseudo-code
+        values = np.sort(U[m])[::-1]                     # descending: A of the source's pseudo-code
         lo, hi = 0, values.shape[0] - 1                  # connected at values[hi] (all cells)
         while lo < hi:                                   # smallest index (largest T) that connects
             mid = (lo + hi) // 2

@@ -1,6 +1,6 @@
 """Artificial potential field planner with local-minimum detection and random-walk escape.
 
-000 p. 30 (REFERENCE §8): descend ``U = U_att + U_rep`` along ``−∇U`` in C-space, with
+[Rocco, p. 30]: descend ``U = U_att + U_rep`` along ``−∇U`` in C-space, with
 
 * attractive: paraboloid ``½·k_att·|q − g|²`` within ``d_star`` of the goal and conic
   ``k_att·d_star·|q − g| − ½·k_att·d_star²`` beyond (continuous gradient, bounded far away);

@@ -1,6 +1,6 @@
 """Probabilistic roadmaps: PRM and lazy PRM.
 
-PRM (000 p. 26, REFERENCE §8; Kavraki et al. 1996): uniform samples, kept when free,
+PRM ([Rocco, p. 26]; Kavraki et al. 1996): uniform samples, kept when free,
 each connected to its ``k`` nearest roadmap nodes by a certified straight edge; rounds of
 samples are added until start and goal share a component, then the shortest roadmap path
 is returned (Dijkstra). Everything per round is batched: the samples' validity, the

@@ -1,6 +1,6 @@
 """Rapidly-exploring random trees: RRT, bidirectional RRT (RRT-Connect) and RRT*.
 
-000 pp. 27–29 (REFERENCE §8): ``q_rand`` uniform in the bounds, ``q_near`` the nearest
+[Rocco, pp. 27–29]: ``q_rand`` uniform in the bounds, ``q_near`` the nearest
 tree node, ``q_new`` a step δ (``range``) toward ``q_rand``, added when ``q_new`` is free
 and the edge is **certified** (:mod:`.motion`). RRT-Connect (Kuffner & LaValle 2000)
 grows one tree from the start and one from the goal, extends one toward the sample and

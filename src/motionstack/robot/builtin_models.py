@@ -133,14 +133,14 @@ def _ur5() -> Robot:
 def _planar(n: int) -> Robot:
     """Planar nR arm in the base x–y plane (joint axes along base z), standard DH."""
     if n == 2:
-        # Lengths 0.4 m as the first two links of seed 002's planar arm; uniform slender
+        # Lengths 0.4 m as the first two links of the planar arm of [ZhaChen, §5.2]; uniform slender
         # rods of 1 kg (textbook idealisation, e.g. Spong, Hutchinson & Vidyasagar 2006
         # §7.3) — both **assumed**.
         lengths, masses = [0.4, 0.4], [1.0, 1.0]
         solver: type = PlanarTwoLink
         axes: tuple[str, ...] = ("x", "y")
     else:
-        # Seed 002 §5.2 (Zha 2002): l1 = l2 = 0.400 m, l3 = 0.200 m. Masses **assumed**
+        # [ZhaChen, §5.2] (Zha 2002): l1 = l2 = 0.400 m, l3 = 0.200 m. Masses **assumed**
         # (uniform rods, 1, 1 and 0.5 kg).
         lengths, masses = [0.4, 0.4, 0.2], [1.0, 1.0, 0.5]
         solver = PlanarThreeLink

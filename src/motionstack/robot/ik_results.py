@@ -34,7 +34,7 @@ class IKSolution:
     orientation_error : float
         Rotation angle between fk(q) and the target, rad (0 for position-only solvers).
     condition_index : float
-        σmin/σmax of the task Jacobian at ``q`` (REFERENCE.md §6); small near singularities.
+        σmin/σmax of the task Jacobian at ``q`` ([ZhaChen, §3.3.1]); small near singularities.
     """
 
     q: FloatArray

@@ -308,7 +308,7 @@ class KinematicsMethods(JointArguments):
 
         Notes
         -----
-        Seed 002 §3.3.1 eq. (11), REFERENCE.md §6; for a planar 3R arm W = l1·l2·|sin θ2|.
+        [ZhaChen, §3.3.1, eq. 11]; for a planar 3R arm W = l1·l2·|sin θ2|.
         """
         J, single = self._task_jacobian(q, axes)
         W = manipulability(J)
@@ -317,7 +317,7 @@ class KinematicsMethods(JointArguments):
     def condition_index(self, q: ArrayLike, *, axes: Sequence[str] | str | None = None) -> FloatArray | float:
         """Condition index ``σmin / σmax`` of the task Jacobian, in [0, 1].
 
-        A singularity guard: keep it above ε (e.g. 0.001, REFERENCE.md §6; Angeles 1992).
+        A singularity guard: keep it above ε (e.g. 0.001, [ZhaChen, §3.3.1]; Angeles 1992).
         Same arguments as :meth:`manipulability`; a float for one configuration, else (N,).
         """
         J, single = self._task_jacobian(q, axes)

@@ -1,6 +1,6 @@
 """Numeric inverse kinematics: damped least squares with a null-space secondary task.
 
-The closed-loop inverse kinematics of REFERENCE.md §6, iterated to convergence::
+The closed-loop inverse kinematics of [Rocco, p. 96], iterated to convergence::
 
     Δq = (JᵀJ + λI)⁻¹ Jᵀ e  +  (I − J#J)·k0·∇w(q)
 

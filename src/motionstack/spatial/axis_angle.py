@@ -45,7 +45,7 @@ def axis_angle_to_matrix(axis: ArrayLike, angle: ArrayLike) -> FloatArray:
     Returns
     -------
     ndarray, shape (..., 3, 3)
-        ``R = I + sin ϑ [r]× + (1 − cos ϑ) [r]×²`` (REFERENCE.md §5).
+        ``R = I + sin ϑ [r]× + (1 − cos ϑ) [r]×²`` ([Rocco, pp. 92–93]).
     """
     r = check_trailing("axis", axis, (3,), "axis vectors")
     th = as_float_array("angle", angle)
@@ -74,7 +74,7 @@ def matrix_to_axis_angle(R: ArrayLike, *, atol: float = ORTHONORMAL_ATOL) -> tup
     Notes
     -----
     Computed through scipy's quaternion conversion, which — unlike the textbook
-    ``r = vee(R − Rᵀ) / (2 sin ϑ)`` of REFERENCE.md §5 — stays accurate near ϑ = π.
+    ``r = vee(R − Rᵀ) / (2 sin ϑ)`` of [Rocco, p. 92] — stays accurate near ϑ = π.
     """
     v = matrix_to_rotvec(R, atol=atol)
     angle = np.linalg.norm(v, axis=-1)
@@ -99,7 +99,7 @@ def relative_axis_angle(R_i: ArrayLike, R_f: ArrayLike) -> tuple[FloatArray, Flo
     """Axis (in the frame of ``R_i``) and angle of ``R_iᵀ R_f``: the axis–angle step of §5.
 
     Orientation interpolation then uses ``R(t) = R_i · R(ϑ(t), r)``, ϑ from 0 to the
-    returned angle (REFERENCE.md §5).
+    returned angle ([Rocco, pp. 92–93]).
     """
     Ri = as_rotation("R_i", R_i)
     Rf = as_rotation("R_f", R_f)

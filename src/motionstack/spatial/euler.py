@@ -1,7 +1,7 @@
 """Euler angles: the ZYZ "A, B, C" convention of PDL2 positions, and any other sequence.
 
 ZYZ is the convention of COMAU PDL2 ``POSITION`` values and of the polishing paths in
-seed 002 §7: ``R = Rz(A) · Ry(B) · Rz(C)`` (intrinsic rotations about z, the new y, the new
+[ZhaChen, §7, eq. 33]: ``R = Rz(A) · Ry(B) · Rz(C)`` (intrinsic rotations about z, the new y, the new
 z). Angles from matrices use one exact closed-form routine for every sequence
 (:func:`matrix_to_euler`; ZYZ and ZYX cores), vectorised and deterministic at the gimbal
 lock; matrices from angles of other sequences come from :class:`scipy.spatial.transform.Rotation`.
@@ -50,7 +50,7 @@ def euler_zyz_to_matrix(abc: ArrayLike) -> FloatArray:
 
     Notes
     -----
-    Seed 002, eq. (33); the PDL2 ``POSITION`` convention (REFERENCE.md §7, §10).
+    [ZhaChen, §7, eq. 33]; the PDL2 ``POSITION`` convention.
 
     Examples
     --------

@@ -120,7 +120,7 @@ def pose_error(T: ArrayLike, T_target: ArrayLike) -> FloatArray:
     ndarray, shape (..., 6)
         ``[p_target − p, rotvec(R_target Rᵀ)]``: position error (m) then orientation
         error as a rotation vector (rad). This is the error ``e`` of the closed-loop
-        inverse kinematics ``q̇ = J#(ṙ_d + K e)`` (REFERENCE.md §6) with a world-frame
+        inverse kinematics ``q̇ = J#(ṙ_d + K e)`` ([Rocco, p. 96]) with a world-frame
         Jacobian whose rows are ``[v; ω]``.
     """
     a = check_trailing("T", T, (4, 4), "homogeneous transforms")

@@ -1,7 +1,7 @@
 """PDL2-style ``POSITION`` values ``(x, y, z, A, B, C)`` and their unit conversions.
 
 Inside motionstack a position is ``(x, y, z)`` in metres and ZYZ Euler angles ``(A, B, C)``
-in radians, ``R = Rz(A)·Ry(B)·Rz(C)`` (seed 002 §7, PDL2). Programs, position files and
+in radians, ``R = Rz(A)·Ry(B)·Rz(C)`` ([ZhaChen, §7, eq. 33], PDL2). Programs, position files and
 CLI flags use millimetres and degrees: convert exactly once, at that boundary, with
 :func:`position_from_mm_deg` / :func:`position_to_mm_deg`.
 """

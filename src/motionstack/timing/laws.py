@@ -1,7 +1,7 @@
 """Normalised point-to-point laws σ(τ), τ ∈ [0, 1], σ(0) = 0, σ(1) = 1.
 
 A joint moving from ``qi`` to ``qf`` (``h = qf − qi``) in time ``T`` follows
-``q(t) = qi + h·σ(t/T)``, so ``q⁽ⁿ⁾(t) = h·σ⁽ⁿ⁾(τ)/Tⁿ`` (REFERENCE §2; 000 pp. 47–56).
+``q(t) = qi + h·σ(t/T)``, so ``q⁽ⁿ⁾(t) = h·σ⁽ⁿ⁾(τ)/Tⁿ`` ([Rocco, pp. 42–56]).
 Each law knows its derivatives up to jerk analytically and the peaks of ``|σ′|``,
 ``|σ″|`` and ``|σ‴|`` on [0, 1], which is all kinematic scaling needs.
 """

@@ -6,7 +6,7 @@ synchronises the same way through :func:`synchronize`: it times the normalised l
 (cubic, quintic, septic, harmonic, cycloidal; rest to rest) and the trapezoidal and
 double-S profiles (also with boundary velocities, :mod:`.profile_synchronization`), over
 a given duration or as fast as the limits allow. The slowest axis sets the duration and
-the others are slowed to it (time synchronisation, 004 §5.3); profiles are also *phase*
+the others are slowed to it (time synchronisation, [Niku, §5.4]); profiles are also *phase*
 synchronised when that costs no time (one normalised profile: a straight line in joint
 space).
 

@@ -1,4 +1,4 @@
-"""Point-to-point polynomials with boundary velocities (and accelerations), REFERENCE §2.
+"""Point-to-point polynomials with boundary velocities (and accelerations), [Niku, §5.5.1–5.5.2].
 
 General cubic (``qi, qf, q̇i, q̇f``) and general quintic (adds ``q̈i, q̈f``) over a given
 duration ``T``, per joint, as single-piece :class:`PiecewisePolynomial` trajectories.

@@ -1,4 +1,4 @@
-"""Synchronising trapezoidal and double-S profiles of several axes (004 §5.3).
+"""Synchronising trapezoidal and double-S profiles of several axes ([Niku, §5.4]).
 
 Each axis has its own time-optimal profile (:mod:`.time_optimal_profile`); the slowest
 sets the duration. Rest to rest the faster axes are stretched uniformly in time, or —
@@ -190,7 +190,7 @@ def synchronize_profiles(spec: MotionSpec) -> SynchronizedMotion:
     t_sync = np.float64(target)
     if not has_vel:
         # Rest to rest: stretch each joint's own time-optimal profile uniformly in time to
-        # the common duration (004 §5.3: the faster joints are slowed down); v/k, a/k²,
+        # the common duration ([Niku, §5.4]: the faster joints are slowed down); v/k, a/k²,
         # j/k³ stay within the limits for k ≥ 1.
         still = still | (t_joint <= 0.0)  # displacements below floating-point resolution
         k = np.where(still, 1.0, t_sync / np.where(still, 1.0, t_joint))

@@ -2,7 +2,7 @@
 
 Used by the trapezoidal and double-S profiles (:mod:`.time_optimal_profile`), batch
 point-to-point durations, knot times from limits and the overlapping-trapezoid timing
-(Biagiotti & Melchiorri, §3.4; REFERENCE §2).
+([Biagiotti, §3.4]; [Rocco, pp. 47–49]).
 """
 
 from __future__ import annotations

@@ -1,11 +1,11 @@
-"""Kinematic scaling: the shortest duration at which a law meets the limits (REFERENCE §2).
+"""Kinematic scaling: the shortest duration at which a law meets the limits ([Rocco, pp. 50–56]).
 
 For ``q(t) = qi + h·σ(t/T)`` the peaks are ``|h|σ′max/T``, ``|h|σ″max/T²`` and
 ``|h|σ‴max/T³``, so the smallest admissible duration is the largest of
 
     T_v = |h|·σ′max / v_max,   T_a = √(|h|·σ″max / a_max),   T_j = ∛(|h|·σ‴max / j_max),
 
-and the limit that gives it *binds* (000 pp. 60–62: for h = 40°, v = 30°/s, a = 80°/s² the
+and the limit that gives it *binds* ([Rocco, p. 56]: for h = 40°, v = 30°/s, a = 80°/s² the
 cubic needs 2.000 s, bound by velocity).
 """
 

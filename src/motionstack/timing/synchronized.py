@@ -2,7 +2,7 @@
 
 ``q(t) = q0 + h·σ(t)`` with one scalar path parameter σ going from 0 to 1: all joints
 start, accelerate, cruise and stop at the same instants, and the joint-space path is a
-straight line (004 §5.3, "normalised joint motion"). Sampling evaluates σ once per time
+straight line ([Niku, §5.4], "normalised joint motion"). Sampling evaluates σ once per time
 and forms outer products, so it costs little more than writing the output arrays.
 """
 

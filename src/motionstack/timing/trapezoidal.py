@@ -1,9 +1,9 @@
 """Trapezoidal velocity profiles (linear segment with parabolic blends, LSPB).
 
-REFERENCE §2; 000 pp. 57–59; 004 §5.3. Three forms:
+[Rocco, pp. 47–49]; [Niku, §5.5.3]. Three forms:
 
 * :func:`trapezoid` — given the duration ``T`` and the blend (acceleration) time ``Ta``;
-* :func:`trapezoid_from_cruise` — given ``T`` and the cruise velocity (004: ``tb = (qi − qf + ω·tf)/ω``);
+* :func:`trapezoid_from_cruise` — given ``T`` and the cruise velocity ([Niku, §5.5.3]: ``tb = (qi − qf + ω·tf)/ω``);
 * :func:`trapezoid_time_optimal` — the fastest profile under ``|q̇| ≤ v``, ``|q̈| ≤ a``, with the
   triangular case when the cruise velocity is not reached, and with non-zero boundary
   velocities (then the profile may go the other way first when it cannot stop in time).
@@ -61,7 +61,7 @@ def trapezoid(q0: float, q1: float, *, duration: float, accel_time: float) -> Pi
 
     Examples
     --------
-    The TVP example of 000 (``T`` = 4 s, ``Ta`` = 1 s, 0 → 30°) cruises at 10°/s:
+    The TVP example of [Rocco, p. 49] (``T`` = 4 s, ``Ta`` = 1 s, 0 → 30°) cruises at 10°/s:
 
     >>> p = trapezoid(0.0, 30.0, duration=4.0, accel_time=1.0)
     >>> float(p.sample(2.0).qd[0, 0])
@@ -82,7 +82,7 @@ def trapezoid(q0: float, q1: float, *, duration: float, accel_time: float) -> Pi
 
 
 def trapezoid_from_cruise(q0: float, q1: float, *, duration: float, cruise_velocity: float) -> PiecewisePolynomial:
-    """Rest-to-rest trapezoid of given duration and cruise speed (004 §5.3).
+    """Rest-to-rest trapezoid of given duration and cruise speed ([Niku, §5.5.3]).
 
     The blend time is ``tb = (qi − qf + ω·T)/ω``; it exists when ``|h|/T < |ω| ≤ 2|h|/T``.
     """

@@ -1,6 +1,6 @@
 """Position, velocity and acceleration of a multi-point trajectory, knots marked.
 
-The layout of the lecture's interpolation figures (000 pp. 65, 68, 70, 79): three panels
+The layout of the lecture's interpolation figures ([Rocco, pp. 65, 68, 70, 79]): three panels
 against time, the requested points drawn as markers on the position panel (so a method
 that passes near, not through, them shows the gap) and the knot times as vertical lines.
 Each joint's limits are dashed in its colour; the legend sits outside the axes.

@@ -1,4 +1,4 @@
-"""Mobile-robot figures like 001's: the path with vehicle outlines, heading, inputs, tracking errors."""
+"""Mobile-robot figures like those of [Chowdhury, Q. 5]: the path with vehicle outlines, heading, inputs, tracking errors."""
 
 from __future__ import annotations
 

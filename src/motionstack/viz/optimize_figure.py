@@ -16,7 +16,7 @@ __all__ = ["plot_planar_example", "plot_pose_optimization", "plot_template_fit"]
 
 
 def plot_planar_example(result: object, path: str | os.PathLike[str]) -> None:
-    """The optimised end-point path, the straight line and the seed's published path (if present)."""
+    """The optimised end-point path, the straight line and the source's published path (if present)."""
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(7, 4))
     u = np.linspace(0.0, 1.0, 300)
@@ -30,12 +30,12 @@ def plot_planar_example(result: object, path: str | os.PathLike[str]) -> None:
         a = [-0.4000, 0.7903, -0.0022, 0.1673, -0.2364, 0.07275, -0.0083]
         b = [0.2000, 0.2770, -0.2544, 0.0483, -0.2511, 0.1826, -0.0023]
         ax.plot(np.polynomial.polynomial.polyval(u, a), np.polynomial.polynomial.polyval(u, b), ":",
-                label=f"seed Table 1 (ends short) F = {from_seed:.5g}")
+                label=f"published Table 1 (ends short) F = {from_seed:.5g}")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     ax.set_aspect("equal")
     ax.legend(fontsize=8)
-    ax.set_title("planar 3R, seed 002 Example 1")
+    ax.set_title("planar 3R, [ZhaChen, §5.2] Example 1")
     save_figure(fig, path)
 
 
