@@ -2,8 +2,11 @@
 
 import json
 import math
+import shutil
 import subprocess
 import sys
+from pathlib import Path
+from types import SimpleNamespace
 
 import pytest
 from typer.testing import CliRunner
@@ -94,16 +97,34 @@ def test_bad_input_exits_2_with_one_line(args, fragment, capsys):
     assert "Traceback" not in err
 
 
+def _console_script() -> str:
+    """The installed ``motionstack`` script beside this interpreter (or on the PATH)."""
+    beside = Path(sys.executable).with_name("motionstack")
+    found = str(beside) if beside.exists() else shutil.which("motionstack")
+    if found is None:
+        pytest.skip("the `motionstack` console script is not installed (pip install -e .)")
+    return found
+
+
 def test_console_script_runs_as_a_process():
+    """The one smoke test of the installed console script in a real process (the rest run in-process)."""
     proc = subprocess.run(
-        [sys.executable, "-m", "motionstack.cli", "profile", "cycloidal", "--q0", "0", "--q1", "1", "--duration", "1", "--json"],
+        [_console_script(), "profile", "cycloidal", "--q0", "0", "--q1", "1", "--duration", "1", "--json"],
         capture_output=True, text=True, check=True,
     )
     assert json.loads(proc.stdout)["peak"]["velocity"] == pytest.approx(2.0, rel=1e-6)
-    bad = subprocess.run([sys.executable, "-m", "motionstack.cli", "profile", "cubic", "--q0", "nan", "--q1", "1", "--duration", "1"],
+    bad = subprocess.run([_console_script(), "profile", "cubic", "--q0", "nan", "--q1", "1", "--duration", "1"],
                          capture_output=True, text=True)
     assert bad.returncode == 2 and "must be finite" in bad.stderr and "Traceback" not in bad.stderr
     assert math.isfinite(1.0)
+
+
+def _main(args, capsys) -> SimpleNamespace:
+    """``motionstack ARGS`` in this process: returncode, stdout, stderr (as a process would give)."""
+    with pytest.raises(SystemExit) as info:
+        main(list(args))
+    out, err = capsys.readouterr()
+    return SimpleNamespace(returncode=info.value.code, stdout=out, stderr=err)
 
 
 @pytest.mark.parametrize(
@@ -114,8 +135,8 @@ def test_console_script_runs_as_a_process():
         (["profile", "trapezoidal", "--q0", "0", "--q1", "1", "--duration", "1e-300"], "`duration` is too short"),
     ],
 )
-def test_overflow_is_a_one_line_error(args, fragment):
-    proc = subprocess.run([sys.executable, "-m", "motionstack.cli", *args], capture_output=True, text=True)
+def test_overflow_is_a_one_line_error(args, fragment, capsys):
+    proc = _main(args, capsys)
     assert proc.returncode == 2
     assert proc.stderr.count("\n") == 1 and proc.stderr.startswith("motionstack: error: ")
     assert fragment in proc.stderr and "inf" not in proc.stdout
@@ -130,9 +151,9 @@ def test_overflow_is_a_one_line_error(args, fragment):
         ["profile", "trapezoidal", "--q0", "0", "--q1", "1", "--vmax", "1", "--amax", "1", "--jmax", "1", "--json"],
     ],
 )
-def test_trapezoidal_with_jerk_limit_warns_on_one_line(args):
+def test_trapezoidal_with_jerk_limit_warns_on_one_line(args, capsys):
     """Issue 10 #8: the CLI prints the LimitWarning the API emits (phase or time synchronised)."""
-    proc = subprocess.run([sys.executable, "-m", "motionstack.cli", *args], capture_output=True, text=True)
+    proc = _main(args, capsys)
     assert proc.returncode == 0, proc.stderr
     assert proc.stderr.count("\n") == 1 and proc.stderr.startswith("motionstack: warning: ")
     assert "jerk limit holds inside the polynomial pieces only" in proc.stderr and "double_s" in proc.stderr

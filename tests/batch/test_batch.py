@@ -7,6 +7,7 @@ import subprocess
 import sys
 import time
 from pathlib import Path
+from types import SimpleNamespace
 
 import pytest
 
@@ -99,24 +100,37 @@ def test_a_cut_last_line_is_not_a_record(tmp_path):
     assert rec["result"] == {"x": None}                 # no NaN in JSON
 
 
-def test_kill_and_resume_equals_a_clean_run(tmp_path):
-    """SIGKILL a batch mid-way, resume it: the result set equals a clean run's, nothing twice."""
+def _lines(path: Path) -> int:
+    return path.read_bytes().count(b"\n") if path.exists() else 0
+
+
+def test_kill_and_resume_equals_a_clean_run(tmp_path, capsys):
+    """SIGKILL a batch mid-way, resume it: the result set equals a clean run's, nothing twice.
+
+    The kill waits for the event it is about (three records written), not for a time; the
+    resume runs in this process.
+    """
     n = 40
     jobs = _write(tmp_path / "jobs.jsonl", [_ptp(i) for i in range(n)])
     out = tmp_path / "killed"
     cmd = [sys.executable, "-m", "motionstack", "batch", str(jobs), "--out", str(out)]
-    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    deadline = time.time() + 60
-    while time.time() < deadline:
-        path = out / "results.jsonl"
-        if path.exists() and path.read_text().count("\n") >= 3:
-            break
-        time.sleep(0.01)
-    os.kill(proc.pid, signal.SIGKILL)
-    proc.wait()
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    try:
+        deadline = time.monotonic() + 120    # a deadline for a hung child, not a wait for the event
+        while _lines(out / "results.jsonl") < 3 and proc.poll() is None and time.monotonic() < deadline:
+            time.sleep(0.01)
+        assert _lines(out / "results.jsonl") >= 3, f"the batch wrote no 3 records: {proc.poll()=}"
+        os.kill(proc.pid, signal.SIGKILL)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+        proc.communicate(timeout=60)
     before = len(list(ResultsFile(out / "results.jsonl").records()))
     assert 3 <= before <= n
-    done = subprocess.run([*cmd, "--resume", "--json"], capture_output=True, text=True, timeout=120)
+    with pytest.raises(SystemExit) as info:
+        main(["batch", str(jobs), "--out", str(out), "--resume", "--json"])
+    stdout, stderr = capsys.readouterr()
+    done = SimpleNamespace(returncode=info.value.code, stdout=stdout, stderr=stderr)
     assert done.returncode == 0, done.stderr
     assert json.loads(done.stdout)["skipped"] == before
     ids = [r["id"] for r in ResultsFile(out / "results.jsonl").records()]

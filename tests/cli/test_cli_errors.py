@@ -3,7 +3,6 @@
 import signal
 import subprocess
 import sys
-import time
 
 import pytest
 
@@ -59,19 +58,44 @@ def test_long_messages_are_cut_to_one_short_line(capsys):
     assert code == 2 and len(err.strip()) <= 320 and err.count("\n") == 1
 
 
+# The console script with a gate on the import of the command line: the child says
+# "loading" and waits inside that import, so the parent's SIGINT lands in the window the
+# test is about (no sleep that a loaded machine can outlast, or fall short of).
+_GATED_CONSOLE = """
+import importlib.abc, sys
+
+class _Gate(importlib.abc.MetaPathFinder):
+    def find_spec(self, name, path=None, target=None):
+        if name == "motionstack.cli":
+            sys.meta_path.remove(self)
+            print("loading", flush=True)
+            sys.stdin.readline()          # the SIGINT arrives here, inside `from .cli import main`
+        return None
+
+sys.meta_path.insert(0, _Gate())
+sys.argv = ["motionstack", "robots"]
+from motionstack._console import main
+main()
+"""
+
+
 def test_ctrl_c_during_start_up_is_one_line_and_exit_130():
     """SIGINT while the command line loads (imports take most of a second): no traceback.
 
-    The interpreter's own start-up (before motionstack's first line runs) is outside our
-    reach; on a loaded machine it can outlast the first delay, so a later one is tried.
+    The child signals when it is inside the import of the command line; only then is the
+    SIGINT sent (the interpreter's own start-up, before motionstack's first line runs, is
+    outside our reach and no longer in the test's way).
     """
-    for delay in (0.5, 1.0):
-        proc = subprocess.Popen([sys.executable, "-m", "motionstack", "robots"],
-                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-        time.sleep(delay)
+    proc = subprocess.Popen([sys.executable, "-c", _GATED_CONSOLE], stdin=subprocess.PIPE,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        line = proc.stdout.readline()          # blocks until the child is in the window (or died)
+        assert line.strip() == "loading", proc.communicate(timeout=60)[1]
         proc.send_signal(signal.SIGINT)
         _, err = proc.communicate(timeout=60)
-        if proc.returncode == 130:
-            break
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
     assert proc.returncode == 130, err
     assert err.strip() == "motionstack: interrupted"

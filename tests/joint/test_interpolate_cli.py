@@ -1,8 +1,7 @@
 """`motionstack interpolate`: JSON, degrees, CSV in and out, figures, warnings, exit codes."""
 
 import json
-import subprocess
-import sys
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -90,13 +89,13 @@ def test_table_output():
     assert "passes through the points" in text and "peak velocity (deg/s)" in text
 
 
-def test_polynomial_warning_on_stderr_and_json():
+def test_polynomial_warning_on_stderr_and_json(capsys):
     t = ",".join(str(x) for x in range(16))
     q = ",".join(str(np.sin(x)) for x in range(16))
-    proc = subprocess.run(
-        [sys.executable, "-m", "motionstack.cli", "interpolate", "--t", t, "--q", q, "--method", "polynomial", "--json"],
-        capture_output=True, text=True,
-    )
+    with pytest.raises(SystemExit) as info:
+        main(["interpolate", "--t", t, "--q", q, "--method", "polynomial", "--json"])
+    stdout, stderr = capsys.readouterr()
+    proc = SimpleNamespace(returncode=info.value.code, stdout=stdout, stderr=stderr)
     assert proc.returncode == 0, proc.stderr
     assert "motionstack: warning: polynomial: the Vandermonde system of 16 knots" in proc.stderr
     assert "condition number" in json.loads(proc.stdout)["warnings"][0]

@@ -1,8 +1,6 @@
 """The `optimize` and `polish` commands: JSON fields, one-line errors."""
 
 import json
-import subprocess
-import sys
 
 import numpy as np
 import pytest
@@ -57,12 +55,12 @@ def test_optimize_pose_bad_knots_file_is_one_line(tmp_path, capsys):
     assert code == 2 and err.count("\n") == 1 and "≥ 2 finite rows" in err
 
 
-def test_polish_path_executes_through_the_pipeline(tmp_path):
+def test_polish_path_executes_through_the_pipeline(tmp_path, capsys):
     (tmp_path / "p.csv").write_text("x,y,z\n0,0,0\n0.01,0,0\n0.02,0.005,0\n")
-    cmd = [sys.executable, "-m", "motionstack.cli", "polish", "path", "--robot", "puma560", "--points",
+    cmd = ["polish", "path", "--robot", "puma560", "--points",
            str(tmp_path / "p.csv"), "--part-frame", "0,0,0.1,0,0,0", "--tool-frame", "0.55,0,0.3,0,3.0,0",
            "--feed", "0.02", "--json"]
-    p = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
-    assert p.returncode == 0, p.stderr
-    d = json.loads(p.stdout)
+    returncode, stdout, stderr = _run(cmd, capsys)
+    assert returncode == 0, stderr
+    d = json.loads(stdout)
     assert len(d["points"]) == 3 and d["duration"] > 0 and d["max_path_deviation"] < 1e-3
