@@ -102,6 +102,7 @@ def test_bad_ros_yaml(tmp_path, body, pattern):
     with pytest.raises(InvalidInput, match=pattern) as exc:
         read_samples(p)
     _one_line(exc)
+    assert str(exc.value).count("s.yaml") == 1, str(exc.value)   # the file is named once
 
 
 def test_npz_with_pickled_objects_or_wrong_shapes(tmp_path):

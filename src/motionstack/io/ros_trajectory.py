@@ -210,9 +210,10 @@ def read_samples_ros(path: str | os.PathLike[str], *, joint_types: Sequence[str]
     if joint_types is None:
         m = _TYPES_LINE.match(text)
         joint_types = tuple(s.strip() for s in m.group(1).split(",")) if m else ("revolute",) * dof
+    t = _times(origin, points)  # its messages name the file already: outside the try that adds it
     try:
         return SampleTable.from_matrix(
-            np.column_stack([_times(origin, points)] + [a for a in (q, qd, qdd, tau) if a is not None]),
+            np.column_stack([t] + [a for a in (q, qd, qdd, tau) if a is not None]),
             _layout(dof, tuple(joint_types), qd is not None, qdd is not None, tau is not None),
             joint_names=names, label=lambda i: f"point {i + 1}")
     except InvalidInput as exc:
