@@ -1,37 +1,23 @@
 """The ``motionstack`` command line.
 
-This is the only package that parses arguments or prints. Command groups live in one
-module each and register themselves on :data:`app` when imported below. User errors
-(:class:`~motionstack.MotionError`) become one line on stderr and exit code 2.
+This is the only package that parses arguments or prints. Commands live in one module
+each, listed with their one-line help in :mod:`.registry`; :data:`app` imports a command's
+module only when that command is used, so ``--help`` and ``--version`` answer at once.
+User errors (:class:`~motionstack.MotionError`) become one line on stderr and exit code 2.
 """
 
 from __future__ import annotations
 
+import contextlib
 import os
 import sys
 import warnings
-from typing import NoReturn, TextIO
+from collections.abc import Sequence
+from typing import Any, NoReturn, TextIO
 
-import numpy as np
 import typer
 
 from ..errors import MotionError
-
-# Importing a command module registers its commands on `app`.
-from . import (
-    batch_command,  # noqa: F401  (`batch`)
-    cartesian_commands,  # noqa: F401  (`move`)
-    interpolate_command,  # noqa: F401  (`interpolate`)
-    mobile_commands,  # noqa: F401  (`mobile accessibility|plan|track`)
-    optimize_commands,  # noqa: F401  (`optimize`)
-    plan_command,  # noqa: F401  (`plan`)
-    polish_commands,  # noqa: F401  (`polish`)
-    program_commands,  # noqa: F401  (`teach`)
-    retime_command,  # noqa: F401  (`retime`)
-    robot_commands,  # noqa: F401  (`robots`, `fk`, `ik`)
-    run_command,  # noqa: F401  (`run`)
-    timing_commands,  # noqa: F401  (`profile`, `ptp`)
-)
 from .app import app
 from .messages import one_line
 
@@ -64,6 +50,15 @@ def _flush_warnings() -> None:
     _pending_warnings.clear()
 
 
+def _numpy_quiet(args: Sequence[str]) -> contextlib.AbstractContextManager[Any]:
+    """numpy's floating-point errors off for a command; ``--help`` and ``--version`` need no numpy."""
+    if not args or "--help" in args or "--version" in args:
+        return contextlib.nullcontext()
+    import numpy as np  # lazy: start-up cost (the help and the version answer without it)
+
+    return np.errstate(all="ignore")
+
+
 def main(argv: list[str] | None = None) -> None:
     """Entry point of the ``motionstack`` console script.
 
@@ -78,7 +73,7 @@ def main(argv: list[str] | None = None) -> None:
     warnings.showwarning = _show_warning
     warnings.simplefilter("ignore", RuntimeWarning)
     try:
-        with np.errstate(all="ignore"):
+        with _numpy_quiet(sys.argv[1:] if argv is None else argv):
             code = app(args=argv, prog_name="motionstack", standalone_mode=False)
     except (KeyboardInterrupt, typer.Abort):  # Ctrl-C, in the command or in a prompt
         print("motionstack: interrupted", file=sys.stderr)
@@ -90,8 +85,9 @@ def main(argv: list[str] | None = None) -> None:
         _fail(str(exc))
     except typer.TyperException as exc:  # usage errors: unknown option, missing value, bad number
         ctx = getattr(exc, "ctx", None)
-        if ctx is not None and not str(exc):  # no arguments at all: the help is the answer
-            print(ctx.get_help())
+        if type(exc).__name__ == "NoArgsIsHelpError":  # no arguments at all: the help is the answer
+            if text := exc.format_message():  # (the rich help printed itself already)
+                print(text)
             sys.exit(2)
         where = f" (see {ctx.command_path} --help)" if ctx is not None else " (see motionstack --help)"
         message = exc.format_message() if hasattr(exc, "format_message") else str(exc)
@@ -110,5 +106,8 @@ def main(argv: list[str] | None = None) -> None:
             raise
         _fail(f"internal error {type(exc).__name__}: {exc} — please report it with the command line "
               "(MOTIONSTACK_DEBUG=1 shows the traceback)", INTERNAL_ERROR)
+    if code == 130:  # typer returns a Ctrl-C inside a command as exit code 130, without a word
+        print("motionstack: interrupted", file=sys.stderr)
+        sys.exit(130)
     _flush_warnings()
     sys.exit(code if isinstance(code, int) else 0)

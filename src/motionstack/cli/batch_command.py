@@ -11,9 +11,8 @@ import time
 import warnings
 from contextlib import redirect_stderr, redirect_stdout
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
-import numpy as np
 import typer
 from rich.console import Console
 from rich.progress import (
@@ -25,25 +24,32 @@ from rich.progress import (
     TimeRemainingColumn,
 )
 
-from ..batch import BatchSummary, JobRecord, ResultsFile, read_jobs, run_batch
 from ..errors import InvalidInput, MotionError
 from .app import app
+from .app import commands as new_commands
 from .messages import one_line
+from .registry import COMMANDS
+
+if TYPE_CHECKING:
+    from ..batch import BatchSummary, JobRecord
+
+# numpy and `motionstack.batch` (ray, the pool) are imported inside the functions that use them:
+# start-up cost (`motionstack CMD --help` does not wait for them).
 
 __all__ = ["batch", "execute_job"]
+
+commands = new_commands()
 
 _NOT_IN_BATCH = frozenset({"batch", "teach"})  # no batches of batches; teach edits shared files
 
 
 def _commands() -> frozenset[str]:
-    names = {c.name or (c.callback.__name__ if c.callback else "") for c in app.registered_commands}
-    names |= {g.name for g in app.registered_groups if g.name}
-    return frozenset(n for n in names if n) - _NOT_IN_BATCH
+    return frozenset(e.name for e in COMMANDS) - _NOT_IN_BATCH
 
 
 @functools.cache
 def _command() -> typer.core.TyperGroup:
-    """The command tree, built once per process (Typer would rebuild it on every call: ~0.1 s)."""
+    """The command tree, built once per process (each command is built when first used, then kept)."""
     return typer.main.get_command(app)
 
 
@@ -57,6 +63,8 @@ def execute_job(argv: list[str], cwd: str) -> JobRecord:
     Returns ``{"status", "result", "error", "seconds"}``: ``result`` is the command's
     ``--json`` object, ``error`` its one-line message when it failed.
     """
+    import numpy as np
+
     out, err = io.StringIO(), io.StringIO()
     here = os.getcwd()
     t0 = time.perf_counter()
@@ -86,7 +94,7 @@ def execute_job(argv: list[str], cwd: str) -> JobRecord:
     return {"status": status, "result": result, "error": error, "seconds": time.perf_counter() - t0}
 
 
-@app.command("batch")
+@commands.command("batch")
 def batch(
     jobs: Annotated[Path, typer.Argument(help="job file: JSON lines or a YAML list of {id, command, args}")],
     out: Annotated[Path, typer.Option("--out", help="results folder: results.jsonl and DIR/<id>/ outputs")],
@@ -101,6 +109,8 @@ def batch(
     Exit code 0 when every job succeeded, 1 when some failed (each failure is recorded in
     results.jsonl with its message), 2 when the batch itself could not run.
     """
+    from ..batch import read_jobs, run_batch
+
     job_list = read_jobs(jobs, commands=_commands())
     console = Console(stderr=True)
     progress = Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(),
@@ -140,6 +150,8 @@ def _print_summary(summary: BatchSummary, out: Path) -> None:
 
 
 def _failures(path: Path, *, limit: int) -> list[JobRecord]:
+    from ..batch import ResultsFile
+
     found = []
     for rec in ResultsFile(path).records():
         if rec["status"] != "ok":

@@ -10,15 +10,14 @@ arm following the move (:mod:`motionstack.cli.motion_outputs`).
 
 from __future__ import annotations
 
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
-import numpy as np
 import typer
 from rich.console import Console
 from rich.table import Table
 
 from ..errors import InvalidInput
-from .app import app
+from .app import commands as new_commands
 from .motion_outputs import (
     AnimateFramesOpt,
     AnimateOpt,
@@ -32,7 +31,15 @@ from .motion_outputs import (
 from .parsing import DEG, parse_floats
 from .robot_options import LimitsOpt, RobotOpt, TipOpt, UrdfOpt, joint_values, load_robot_options
 
+if TYPE_CHECKING:
+    import numpy as np
+
+# numpy and the motion modules are imported inside the functions that use them:
+# start-up cost (`motionstack CMD --help` does not wait for them).
+
 __all__ = ["move"]
+
+commands = new_commands()
 
 
 def _position(option: str, text: str | None, mm: bool, deg: bool) -> np.ndarray | None:
@@ -50,6 +57,8 @@ def _position(option: str, text: str | None, mm: bool, deg: bool) -> np.ndarray 
 def _joint_report(arm, samples, spline, *, deg: bool, mm: bool) -> list[dict[str, object]]:
     """Per joint (numbered from 1): name, unit, start and end value, peak velocity/acceleration
     as a fraction of its limit — exact peaks of the 1 ms spline, as the summary's."""
+    import numpy as np
+
     rev = np.array([t == "revolute" for t in arm.joint_types])
     scale = np.where(rev, 1.0 / DEG if deg else 1.0, 1e3 if mm else 1.0)
     lim = arm.limits
@@ -65,7 +74,7 @@ def _joint_report(arm, samples, spline, *, deg: bool, mm: bool) -> list[dict[str
              "peak_velocity": vel[j], "peak_acceleration": acc[j]} for j in range(arm.dof)]
 
 
-@app.command()
+@commands.command()
 def move(
     start: Annotated[str, typer.Option("--from", help="start pose x,y,z,A,B,C")],
     goal: Annotated[str, typer.Option("--to", help="goal pose x,y,z,A,B,C")],
@@ -101,6 +110,8 @@ def move(
     The robot: --robot NAME or --urdf FILE [--tip LINK], optionally --limits FILE (see
     `motionstack robots --help`).
     """
+    import numpy as np
+
     from ..cartesian import (
         Arc,
         CartesianLimits,

@@ -11,19 +11,14 @@ import warnings
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
-import numpy as np
 import typer
 from rich.console import Console
 from rich.table import Table
 
 from ..errors import InvalidInput, LimitViolation
-from ..joint import METHODS, interpolate
-from ..joint.interpolated import InterpolatedTrajectory
-from ..joint.travel_time import TravelTimeResult, min_time_spline
-from ..limits import JointLimits
-from .app import app
+from .app import commands as new_commands
 from .motion_outputs import (
     OutOpt,
     PlotOpt,
@@ -35,7 +30,20 @@ from .motion_outputs import (
 )
 from .parsing import DEG, parse_floats, per_joint
 
+if TYPE_CHECKING:
+    import numpy as np
+
+    from ..joint.interpolated import InterpolatedTrajectory
+
+# numpy and the motion modules (joint, limits) are imported inside the functions that use them:
+# start-up cost (`motionstack CMD --help` does not wait for them).
+
 __all__ = ["interpolate_command"]
+
+commands = new_commands()
+
+#: `motionstack.joint.METHODS`, spelt out for the help (tests/cli/test_startup.py checks they agree).
+_METHODS = ("polynomial", "cubic", "spline", "lspb", "tvp", "353", "434")
 
 _ORDERS = ("velocity", "acceleration", "jerk")
 _TIME_HEADERS = ("t", "time", "times")
@@ -47,6 +55,8 @@ def _read_points_csv(path: Path) -> tuple[np.ndarray, np.ndarray | None]:
     A first line that is not numeric is a header; if its first column is named ``t`` or
     ``time``, that column holds the knot times.
     """
+    import numpy as np
+
     try:
         text = path.read_text(encoding="utf-8")
     except OSError as exc:
@@ -92,6 +102,8 @@ def _looks_like_file(text: str) -> bool:
 
 def _points(q: list[str]) -> tuple[np.ndarray, np.ndarray | None]:
     """Knot positions from repeated ``--q`` (one joint each) or one CSV file."""
+    import numpy as np
+
     if len(q) == 1 and _looks_like_file(q[0]):
         return _read_points_csv(Path(q[0]))
     joints = [parse_floats(f"--q (joint {j + 1})", text) for j, text in enumerate(q)]
@@ -110,6 +122,8 @@ def _per_joint(option: str, text: str | None, dof: int, factor: float) -> np.nda
 
 def _velocity_options(method: str, bc: str, v: list[str] | None, n: int, dof: int, f: float) -> dict[str, Any]:
     """Map repeated ``--v`` (one per joint) to the method's velocity options."""
+    import numpy as np
+
     if not v:
         return {}
     rows = [parse_floats(f"--v (joint {j + 1})", text) for j, text in enumerate(v)]
@@ -146,11 +160,15 @@ def _si_note(deg: bool) -> Iterator[None]:
 
 def _tidy(values: np.ndarray) -> np.ndarray:
     """Values with rounding noise (below 1e-9 of the column's scale) shown as 0."""
+    import numpy as np
+
     scale = np.maximum(np.max(np.abs(values), axis=0, keepdims=True), 1.0)
     return np.where(np.abs(values) < 1e-9 * scale, 0.0, values)
 
 
 def _sample_times(duration: float, rate: float) -> np.ndarray:
+    import numpy as np
+
     count = int(np.floor(duration * rate + 1e-9))
     t = np.arange(count + 1) / rate
     if duration - t[-1] > 1e-12:
@@ -168,11 +186,11 @@ def _write_samples(traj: InterpolatedTrajectory, path: Path, rate: float, deg: b
     return int(t.shape[0])
 
 
-@app.command("interpolate")
+@commands.command("interpolate")
 def interpolate_command(
     q: Annotated[list[str], typer.Option("--q", help="knot positions of one joint, comma-separated (repeat per joint), or a CSV file (rows = knots, columns = joints, optional 't' column)")],
     t: Annotated[str | None, typer.Option("--t", help="knot times, s, comma-separated (omit with --vmax/--amax: fastest timing)")] = None,
-    method: Annotated[str, typer.Option("--method", help=" | ".join(METHODS))] = "spline",
+    method: Annotated[str, typer.Option("--method", help=" | ".join(_METHODS))] = "spline",
     v: Annotated[list[str] | None, typer.Option("--v", help="cubic: knot velocities of one joint; spline/353/434: start,end velocity (repeat per joint)")] = None,
     bc: Annotated[str, typer.Option("--bc", help="spline ends: clamped | natural | periodic")] = "clamped",
     acc: Annotated[str | None, typer.Option("--acc", help="lspb: blend acceleration; tvp: acceleration bound (one or per joint)")] = None,
@@ -190,6 +208,12 @@ def interpolate_command(
     report: ReportOpt = None,
 ) -> None:
     """Interpolate knots with one of the multi-point methods (000 pp. 63–82, 004 §5.5)."""
+    import numpy as np
+
+    from ..joint import METHODS, interpolate
+    from ..joint.travel_time import TravelTimeResult, min_time_spline
+    from ..limits import JointLimits
+
     if method not in METHODS:
         raise InvalidInput(f"unknown `--method` {method!r}; choose one of: {', '.join(METHODS)}")
     if not (np.isfinite(rate) and rate > 0.0):

@@ -11,9 +11,8 @@ from __future__ import annotations
 
 import io
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
-import numpy as np
 import typer
 from rich.console import Console
 from rich.markup import escape
@@ -21,37 +20,32 @@ from rich.table import Table
 
 from ..budget import check_sample_budget, sample_count
 from ..errors import InvalidInput
-from ..io import display_path, read_text_file
-from ..mobile import (
-    MODEL_NAMES,
-    Bounds,
-    DifferentialDrive,
-    IOLinearization,
-    Perturbation,
-    PurePursuit,
-    accessibility,
-    make_model,
-    plan_trajectory,
-    references,
-    track,
-    track_two_level,
-)
-from ..program.quoting import short_repr
-from ..trajectory import Samples
-from .app import app
+from .app import commands as new_commands
 from .motion_outputs import PlotOpt, ReportOpt, dumps, motion_outputs, write_motion_report
 from .parsing import DEG, parse_floats
 
+if TYPE_CHECKING:
+    import numpy as np
+
+    from ..mobile import Perturbation
+    from ..trajectory import Samples
+
+# numpy and the motion modules (mobile, io, program) are imported inside the functions that use them:
+# start-up cost (`motionstack CMD --help` does not wait for them).
+
 __all__ = ["mobile_app"]
 
-mobile_app = typer.Typer(help="Wheeled mobile robots: accessibility, flat-output planning, tracking.",
-                         no_args_is_help=True)
-app.add_typer(mobile_app, name="mobile")
+mobile_app = new_commands(name="mobile", help="Wheeled mobile robots: accessibility, flat-output planning, tracking.",
+                          no_args_is_help=True)
 
-_MODEL_HELP = " | ".join(MODEL_NAMES)
+#: `motionstack.mobile.MODEL_NAMES`, spelt out for the help (tests/cli/test_startup.py checks they agree).
+_MODEL_NAMES = ("unicycle", "diffdrive", "car", "car-fd", "rhombic")
+_MODEL_HELP = " | ".join(_MODEL_NAMES)
 
 
 def _model(name: str, wheelbase: float | None):  # noqa: ANN202
+    from ..mobile import make_model
+
     params = {}
     if wheelbase is not None:
         if name not in ("car", "car-fd"):
@@ -61,6 +55,8 @@ def _model(name: str, wheelbase: float | None):  # noqa: ANN202
 
 
 def _config(option: str, text: str, model, deg: bool) -> np.ndarray:  # noqa: ANN001
+    import numpy as np
+
     arr = parse_floats(option, text)
     if arr.size not in (3, 4):
         raise InvalidInput(f"`{option}` needs x,y,θ or x,y,θ,φ (m, {'deg' if deg else 'rad'}), got {arr.size} values")
@@ -78,6 +74,8 @@ def accessibility_command(
     as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
 ) -> None:
     """Lie brackets of the input fields, the accessibility rank and the holonomy verdict."""
+    from ..mobile import accessibility, make_model
+
     res = accessibility(make_model(model))
     if as_json:
         out = res.to_dict()
@@ -94,6 +92,10 @@ def accessibility_command(
 
 def _pose_samples(t: np.ndarray, x: np.ndarray, y: np.ndarray, theta: np.ndarray) -> Samples:
     """x, y (m), θ (rad) against t as joint-like samples, derivatives by finite differences."""
+    import numpy as np
+
+    from ..trajectory import Samples
+
     q = np.column_stack([x, y, theta])
     keep = np.concatenate([[True], np.diff(t) > 0])         # the end sample may repeat the last time
     t, q = t[keep], q[keep]
@@ -114,6 +116,8 @@ def _check_csv(out: str | None) -> None:
 
 
 def _csv(path: str, smp, deg: bool) -> None:  # noqa: ANN001
+    import numpy as np
+
     a, unit = (1.0 / DEG, "deg") if deg else (1.0, "rad")
     header = ["time_s", "x_m", "y_m", f"theta_{unit}", f"phi_{unit}", "v_m_per_s", f"omega_{unit}_per_s"]
     tab = smp.table() * np.array([1, 1, 1, a, a, 1, a])
@@ -142,6 +146,10 @@ def plan_command(
     report: ReportOpt = None,
 ) -> None:
     """Plan a parking manoeuvre with Cartesian polynomials and time it under the bounds."""
+    import numpy as np
+
+    from ..mobile import Bounds, plan_trajectory
+
     _check_csv(out)
     outputs = motion_outputs(plot=plot, report=report, more={"--out": out})
     if not (np.isfinite(dt) and dt > 0):
@@ -189,6 +197,8 @@ def plan_command(
 
 
 def _perturbation(text: str | None, seed: int) -> Perturbation:
+    from ..mobile import Perturbation
+
     vals = {"offset": 0.0, "noise": 0.0, "slip": 0.0}
     if text:
         for item in text.split(","):
@@ -201,6 +211,12 @@ def _perturbation(text: str | None, seed: int) -> Perturbation:
 
 
 def _reference(text: str):  # noqa: ANN202
+    import numpy as np
+
+    from ..io import display_path, read_text_file
+    from ..mobile import references
+    from ..program.quoting import short_repr
+
     if text in references.REFERENCE_NAMES:
         return getattr(references, text)()
     path = Path(text)
@@ -238,6 +254,8 @@ def track_command(
     deg: Annotated[bool, typer.Option("--deg", help="θ in degrees in the report")] = False,
 ) -> None:
     """Closed-loop tracking by input–output linearisation (or pure pursuit); diffdrive runs two-level control."""
+    from ..mobile import DifferentialDrive, IOLinearization, PurePursuit, track, track_two_level
+
     outputs = motion_outputs(plot=plot, report=report,
                              inputs=[reference] if reference.lower().endswith(".csv") else [])
     m = _model(model, wheelbase)

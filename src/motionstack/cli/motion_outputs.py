@@ -30,16 +30,19 @@ from collections.abc import Iterable, Mapping, Sequence
 from types import SimpleNamespace
 from typing import TYPE_CHECKING, Annotated, Any
 
-import numpy as np
 import typer
 
 from ..budget import check_sample_budget, sample_count
 from ..errors import InvalidInput
 
 if TYPE_CHECKING:
+
     from ..io import OutputSet
     from ..robot import Robot
     from ..trajectory import Samples
+
+# numpy, `motionstack.io` and `motionstack.viz` (matplotlib, plotly) are imported inside the
+# functions that use them: start-up cost (a command's --help does not wait for them).
 
 __all__ = ["AnimateFramesOpt", "AnimateOpt", "OutOpt", "PlotOpt", "ReportOpt", "check_animation_path",
            "check_report_path", "dumps", "joint_units", "motion_outputs", "sample_every", "write_animation",
@@ -132,6 +135,7 @@ def sample_every(trajectory: Any, period: float = 1e-3, *, what: str = "the moti
     InvalidInput
         More samples than the budget (:func:`motionstack.budget.check_sample_budget`).
     """
+    import numpy as np
     duration = float(trajectory.duration)
     check_sample_budget(sample_count(duration, period), dof=int(trajectory.dof),
                         what=f"{what} ({duration:.6g} s every {period * 1e3:g} ms)")
@@ -189,6 +193,7 @@ def write_animation(path: os.PathLike[str] | str, samples: Samples, robot: Robot
 
 
 def _clean(value: Any) -> Any:
+    import numpy as np
     if isinstance(value, Mapping):
         return {str(k): _clean(v) for k, v in value.items()}
     if isinstance(value, (list, tuple)):

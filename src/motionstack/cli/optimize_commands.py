@@ -11,21 +11,23 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from typing import Annotated, Any
 
-import numpy as np
 import typer
 from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
 from ..errors import InvalidInput
-from .app import app
+from .app import commands as new_commands
 from .motion_outputs import PlotOpt, dumps, motion_outputs
 from .robot_options import LimitsOpt, RobotOpt, TipOpt, UrdfOpt, load_robot_options
 
+# numpy and the motion modules are imported inside the functions that use them:
+# start-up cost (`motionstack CMD --help` does not wait for them).
+
 __all__ = ["optimize_app"]
 
-optimize_app = typer.Typer(help="Pose-trajectory optimisation (pose ruled surface, seed 002).", no_args_is_help=True)
-app.add_typer(optimize_app, name="optimize")
+optimize_app = new_commands(name="optimize", help="Pose-trajectory optimisation on the pose ruled surface [ZhaChen].",
+                            no_args_is_help=True)
 
 
 @contextmanager
@@ -123,6 +125,8 @@ def planar3r_example_command(
 
 
 def _read_knots(path: str) -> dict[str, Any]:
+    import numpy as np
+
     from ..io.yaml_loader import read_yaml_file
 
     data = read_yaml_file(path, "knots file").data

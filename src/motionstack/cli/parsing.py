@@ -3,10 +3,14 @@
 from __future__ import annotations
 
 import math
-
-import numpy as np
+from typing import TYPE_CHECKING
 
 from ..errors import InvalidInput
+
+if TYPE_CHECKING:
+    import numpy as np
+
+# numpy is imported inside the functions: start-up cost (a command's --help does not wait for it).
 
 __all__ = ["parse_floats", "per_joint", "DEG"]
 
@@ -15,6 +19,7 @@ DEG = math.pi / 180.0
 
 def parse_floats(option: str, text: str | None) -> np.ndarray | None:
     """Parse ``"1,2.5,-3"`` into a float array; ``None`` passes through."""
+    import numpy as np
     if text is None:
         return None
     parts = [p.strip() for p in str(text).split(",")]
@@ -35,6 +40,7 @@ def parse_floats(option: str, text: str | None) -> np.ndarray | None:
 
 def per_joint(option: str, arr: np.ndarray | None, dof: int, factor: float = 1.0) -> np.ndarray | None:
     """One value for every joint (broadcast) or one per joint, times ``factor``."""
+    import numpy as np
     if arr is None:
         return None
     if arr.size == 1:

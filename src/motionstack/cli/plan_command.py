@@ -27,15 +27,12 @@ from __future__ import annotations
 import dataclasses
 import io
 from pathlib import Path
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
-import numpy as np
 import typer
 
 from ..errors import InvalidInput
-from ..io.atomic import atomic_write_text
-from ..plan import PLANNERS, PlanStatus, Scene, make_checker, plan
-from .app import app
+from .app import commands as new_commands
 from .motion_outputs import (
     AnimateFramesOpt,
     AnimateOpt,
@@ -52,7 +49,20 @@ from .motion_outputs import (
 )
 from .robot_options import LimitsOpt, RobotOpt, TipOpt, UrdfOpt, load_robot_options
 
+if TYPE_CHECKING:
+    import numpy as np
+
+    from ..plan import Scene
+
+# numpy and the planning modules (plan: numba kernels, coal; io) are imported inside the functions that use them:
+# start-up cost (`motionstack CMD --help` does not wait for them).
+
 __all__ = ["plan_command"]
+
+commands = new_commands()
+
+#: `motionstack.plan.PLANNERS`, spelt out for the help (tests/cli/test_startup.py checks they agree).
+_PLANNERS = ("rrt-connect", "rrt", "rrtstar", "prm", "lazy-prm", "potential", "grid")
 
 
 def _units(scene: Scene) -> list[str]:
@@ -62,6 +72,10 @@ def _units(scene: Scene) -> list[str]:
 
 
 def _write_waypoints(path: Path, waypoints: np.ndarray, scene: Scene) -> None:
+    import numpy as np
+
+    from ..io.atomic import atomic_write_text
+
     header = ",".join(f"q{j + 1} [{u}]" for j, u in enumerate(_units(scene)))
     buf = io.StringIO()
     np.savetxt(buf, waypoints, delimiter=",", fmt="%.12g", header=header, comments="")
@@ -69,6 +83,10 @@ def _write_waypoints(path: Path, waypoints: np.ndarray, scene: Scene) -> None:
 
 
 def _arm_segments(scene: Scene, waypoints: np.ndarray) -> list[np.ndarray]:
+    import numpy as np
+
+    from ..plan import make_checker
+
     checker = make_checker(scene)
     out = []
     for q in waypoints:
@@ -103,6 +121,8 @@ def _obstacles(scene: Scene) -> tuple[np.ndarray | None, np.ndarray | None]:
 
     Boxes and cylinders are drawn as their axis-aligned bounding boxes; meshes are not drawn.
     """
+    import numpy as np
+
     from ..plan.obstacles import WBox, WCylinder, WSphere
 
     boxes, spheres = [], []
@@ -132,10 +152,10 @@ def _timing_units(scene: Scene, deg: bool, mm: bool) -> dict[str, Any]:
             "out": joint_units(scene.robot.joint_types, deg=deg, mm=mm)}
 
 
-@app.command("plan")
+@commands.command("plan")
 def plan_command(
     scene_file: Annotated[Path, typer.Argument(help="scene YAML (C-space boxes/polygons, or robot + obstacles)")],
-    planner: Annotated[str, typer.Option("--planner", help=" | ".join(PLANNERS) + " | ompl:NAME")] = "rrt-connect",
+    planner: Annotated[str, typer.Option("--planner", help=" | ".join(_PLANNERS) + " | ompl:NAME")] = "rrt-connect",
     seed: Annotated[int, typer.Option("--seed", help="random seed (same seed, same path)")] = 0,
     time_limit: Annotated[float, typer.Option("--time-limit", help="search budget, s")] = 5.0,
     smoothing: Annotated[int, typer.Option("--smooth", help="rounds of certified corner cutting")] = 0,
@@ -159,6 +179,10 @@ def plan_command(
     Arm scenes: --out writes the path timed under the robot's limits (1 ms samples, format by
     extension), --report and --animate show it; --waypoints-out writes the waypoints.
     """
+    import numpy as np
+
+    from ..plan import PlanStatus, Scene, plan
+
     if seed < 0:
         raise InvalidInput(f"`--seed` must be ≥ 0, got {seed}")
     outputs = motion_outputs(out=out, plot=plot, report=report, animate=animate, animate_frames=animate_frames,

@@ -10,15 +10,14 @@ together; ``--json`` is strict JSON with a ``units`` object.
 from __future__ import annotations
 
 import csv
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
-import numpy as np
 import typer
 from rich.console import Console
 from rich.table import Table
 
 from ..errors import InvalidInput
-from .app import app
+from .app import commands as new_commands
 from .motion_outputs import (
     AnimateFramesOpt,
     AnimateOpt,
@@ -35,14 +34,21 @@ from .motion_outputs import (
 from .parsing import DEG, parse_floats
 from .robot_options import LimitsOpt, RobotOpt, TipOpt, UrdfOpt, load_robot_options
 
+if TYPE_CHECKING:
+    import numpy as np
+
+# numpy and the motion modules are imported inside the functions that use them:
+# start-up cost (`motionstack CMD --help` does not wait for them).
+
 __all__ = ["polish_app"]
 
-polish_app = typer.Typer(help="Robotic polishing (seed 002 §7): template fitting and path generation.",
-                         no_args_is_help=True)
-app.add_typer(polish_app, name="polish")
+polish_app = new_commands(name="polish", help="Robotic polishing [ZhaChen, §7]: template fitting and path generation.",
+                          no_args_is_help=True)
 
 
 def _read_csv(path: str, columns: tuple[str, ...], what: str, *, allow_missing: bool = False) -> np.ndarray:
+    import numpy as np
+
     from ..io.text_file import read_text_file
 
     text = read_text_file(path, what)
@@ -90,6 +96,8 @@ def fit_command(
     plot: PlotOpt = None,
 ) -> None:
     """Fit the section template to the measurements: measured ≈ R(rot)(template − c) + c + (dx, dy)."""
+    import numpy as np
+
     from ..optimize import TABLE3_WEIGHTS, fit_template
 
     outputs = motion_outputs(plot=plot, inputs=[section, measurements, weights])
@@ -133,6 +141,8 @@ def fit_command(
 
 
 def _frame(option: str, text: str, mm: bool, deg: bool) -> np.ndarray:
+    import numpy as np
+
     from ..spatial import position_to_pose
 
     v = parse_floats(option, text)
@@ -167,6 +177,8 @@ def path_command(
 
     The robot that holds the part: --robot NAME or --urdf FILE [--tip LINK] (--limits FILE).
     """
+    import numpy as np
+
     from ..execute import follow
     from ..optimize import part_frames, polishing_points, polishing_trajectory
 

@@ -8,18 +8,23 @@ file, with the configuration string of that branch, ready for ``MOVE TO name``.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
-import numpy as np
 import typer
 
 from ..errors import InvalidInput
-from ..io import save_position
-from ..program import JointTarget, PoseTarget
-from .app import app
+from .app import commands as new_commands
 from .robot_options import LimitsOpt, RobotOpt, TipOpt, UrdfOpt, joint_values, load_robot_options
 
+if TYPE_CHECKING:
+    import numpy as np
+
+# numpy and the motion modules (io, program) are imported inside the functions that use them:
+# start-up cost (`motionstack CMD --help` does not wait for them).
+
 __all__ = ["teach"]
+
+commands = new_commands()
 
 
 def _configuration_string(robot, q: np.ndarray) -> str | None:
@@ -30,7 +35,7 @@ def _configuration_string(robot, q: np.ndarray) -> str | None:
     return cfg.pdl2 or str(cfg)
 
 
-@app.command()
+@commands.command()
 def teach(
     q: Annotated[str, typer.Option("--q", help="Joint values j1,…,jn (rad and m; --deg, --mm).")],
     name: Annotated[str, typer.Option("--name", help="Entry name, e.g. feeder (letters, digits, _).")],
@@ -48,6 +53,9 @@ def teach(
     The robot: --robot NAME or --urdf FILE [--tip LINK], optionally --limits FILE (see
     `motionstack robots --help`).
     """
+    from ..io import save_position
+    from ..program import JointTarget, PoseTarget
+
     r = load_robot_options(robot, urdf, tip, limits)
     qv = joint_values("--q", q, r, deg=deg, mm=mm)
     if not r.within_limits(qv):

@@ -15,22 +15,14 @@ dynamics) and ``--animate`` the stick model (:mod:`motionstack.cli.motion_output
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
-import numpy as np
 import typer
 from rich.console import Console
 from rich.table import Table
-from scipy.interpolate import CubicSpline
 
-from ..dynamics import TimeOptimalResult, time_optimal
-from ..dynamics.speed_limits import speed_limit_curves
 from ..errors import InvalidInput
-from ..io import display_path, read_text_file
-from ..limits import JointLimits
-from ..program.quoting import short_repr
-from ..robot import Robot
-from .app import app
+from .app import commands as new_commands
 from .motion_outputs import (
     AnimateFramesOpt,
     AnimateOpt,
@@ -47,10 +39,27 @@ from .motion_outputs import (
 from .parsing import parse_floats, per_joint
 from .robot_options import LimitsOpt, RobotOpt, TipOpt, UrdfOpt, load_robot_options
 
+if TYPE_CHECKING:
+    import numpy as np
+
+    from ..dynamics import TimeOptimalResult
+    from ..limits import JointLimits
+    from ..robot import Robot
+
+# numpy, scipy and the motion modules (dynamics, robot, io) are imported inside the functions that use them:
+# start-up cost (`motionstack CMD --help` does not wait for them).
+
 __all__ = ["retime_command"]
+
+commands = new_commands()
 
 
 def _read_waypoints(path: Path) -> tuple[np.ndarray, np.ndarray | None]:
+    import numpy as np
+
+    from ..io import display_path, read_text_file
+    from ..program.quoting import short_repr
+
     text = read_text_file(path, "`--waypoints` file")  # missing, a directory, too large, not UTF-8
     shown = display_path(path, 60)
     lines = [ln.strip() for ln in text.splitlines() if ln.strip() and not ln.lstrip().startswith("#")]
@@ -80,6 +89,10 @@ def _read_waypoints(path: Path) -> tuple[np.ndarray, np.ndarray | None]:
 
 
 def _limits(robot: Robot, vmax: str | None, amax: str | None, jmax: str | None, torque_scale: float) -> JointLimits:
+    import numpy as np
+
+    from ..limits import JointLimits
+
     dof = robot.dof
     base = robot.limits.broadcast(dof) if robot.limits.dof in (1, dof) else robot.limits
     v = per_joint("--vmax", parse_floats("--vmax", vmax), dof)
@@ -106,7 +119,7 @@ def _segments(res: TimeOptimalResult) -> list[dict[str, Any]]:
     return out
 
 
-@app.command("retime")
+@commands.command("retime")
 def retime_command(
     waypoints: Annotated[Path, typer.Option("--waypoints", help="CSV of joint waypoints (rad, m), rows = waypoints; optional 's' column")],
     robot_name: RobotOpt = None,
@@ -129,6 +142,12 @@ def retime_command(
 
     The robot: --robot NAME or --urdf FILE [--tip LINK], optionally --limits FILE.
     """
+    import numpy as np
+    from scipy.interpolate import CubicSpline
+
+    from ..dynamics import time_optimal
+    from ..dynamics.speed_limits import speed_limit_curves
+
     outputs = motion_outputs(out=out, plot=plot, report=report, animate=animate, animate_frames=animate_frames,
                              inputs=[waypoints, urdf, limits_file])
     robot = load_robot_options(robot_name, urdf, tip, limits_file)

@@ -12,17 +12,14 @@ from __future__ import annotations
 
 import json
 import warnings
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
-import numpy as np
 import typer
 from rich.console import Console
 from rich.table import Table
 
 from ..errors import InvalidInput, LimitWarning
-from ..robot import Robot
-from ..spatial import pose_to_position, position_to_pose
-from .app import app
+from .app import commands as new_commands
 from .parsing import DEG, parse_floats
 from .robot_options import (
     LimitsOpt,
@@ -34,7 +31,17 @@ from .robot_options import (
     show_joints,
 )
 
+if TYPE_CHECKING:
+    import numpy as np
+
+    from ..robot import Robot
+
+# numpy, pinocchio (`motionstack.robot`) and `motionstack.spatial` are imported inside the functions that use them:
+# start-up cost (`motionstack CMD --help` does not wait for them).
+
 __all__ = ["fk", "ik", "robots"]
+
+commands = new_commands()
 
 _DegOpt = Annotated[bool, typer.Option("--deg", help="Revolute joint values and A,B,C angles in degrees.")]
 _MmOpt = Annotated[bool, typer.Option("--mm", help="Positions x,y,z and prismatic joint values in millimetres.")]
@@ -45,6 +52,8 @@ _ToolOpt = Annotated[str | None, typer.Option("--tool", help=f"$TOOL: the TCP on
 
 
 def _position(option: str, text: str, mm: bool, deg: bool) -> np.ndarray:
+    import numpy as np
+
     x = parse_floats(option, text)
     if x is None or x.size != 6:
         n = 0 if x is None else x.size
@@ -53,6 +62,8 @@ def _position(option: str, text: str, mm: bool, deg: bool) -> np.ndarray:
 
 
 def _robot(robot: str | None, urdf, tip, limits, base: str | None, tool: str | None, mm: bool, deg: bool) -> Robot:
+    from ..spatial import position_to_pose
+
     r = load_robot_options(robot, urdf, tip, limits)
     if base is not None:
         r = r.with_base(position_to_pose(_position("--base", base, mm, deg)))
@@ -62,6 +73,10 @@ def _robot(robot: str | None, urdf, tip, limits, base: str | None, tool: str | N
 
 
 def _show_position(T: np.ndarray, mm: bool, deg: bool) -> dict[str, float]:
+    import numpy as np
+
+    from ..spatial import pose_to_position
+
     x = pose_to_position(T)
     x = np.concatenate([x[:3] * (1e3 if mm else 1.0), x[3:] / (DEG if deg else 1.0)])
     return {k: round(float(v), 9) for k, v in zip(("x", "y", "z", "A", "B", "C"), x, strict=True)}
@@ -81,6 +96,7 @@ def _dumps(payload: Any) -> str:
 
 
 def _model_row(r: Robot) -> dict[str, Any]:
+
     lim = r.limits
 
     def values(a: np.ndarray | None, digits: int) -> list[float] | None:
@@ -109,7 +125,7 @@ def _model_row(r: Robot) -> dict[str, Any]:
     }
 
 
-@app.command()
+@commands.command()
 def robots(
     robot: RobotOpt = None,
     urdf: UrdfOpt = None,
@@ -126,6 +142,8 @@ def robots(
     --limits FILE (YAML {velocity: [...], acceleration: [...], jerk: [...], torque: [...]},
     SI, one value per joint, any field optional, replacing the model's values).
     """
+    import numpy as np
+
     from ..robot import ROBOT_NAMES
 
     if robot is None and urdf is None:
@@ -164,7 +182,7 @@ def robots(
     Console(width=200).print(table)
 
 
-@app.command()
+@commands.command()
 def fk(
     q: Annotated[str, typer.Option("--q", help="Joint values j1,…,jn (rad and m; --deg, --mm).")],
     robot: RobotOpt = None,
@@ -202,7 +220,7 @@ def fk(
         typer.echo("  [" + "  ".join(f"{v: .9f}" for v in row) + "]")
 
 
-@app.command()
+@commands.command()
 def ik(
     pose: Annotated[str, typer.Option("--pose", help="Target x,y,z,A,B,C (m and rad; --mm, --deg).")],
     robot: RobotOpt = None,
@@ -222,6 +240,8 @@ def ik(
     The robot: --robot NAME or --urdf FILE [--tip LINK], optionally --limits FILE (see
     `motionstack robots --help`).
     """
+    from ..spatial import position_to_pose
+
     r = _robot(robot, urdf, tip, limits, base, tool, mm, deg)
     T = position_to_pose(_position("--pose", pose, mm, deg))
     rows = []

@@ -37,14 +37,18 @@ import warnings
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated
 
-import numpy as np
 import typer
 
 from ..errors import InvalidInput, LimitWarning
 from .parsing import DEG, parse_floats
 
 if TYPE_CHECKING:
+    import numpy as np
+
     from ..robot import Robot
+
+# numpy, pinocchio (`motionstack.robot`) and `motionstack.io` are imported inside the functions:
+# start-up cost (a command's --help does not wait for them).
 
 __all__ = ["HELP", "LimitsOpt", "RobotOpt", "TipOpt", "UrdfOpt", "joint_values", "load_robot_options",
            "show_joints"]
@@ -130,6 +134,7 @@ def joint_values(option: str, text: str, robot: Robot, *, deg: bool = False, mm:
     InvalidInput
         Not numbers, not finite, or not one value per joint.
     """
+    import numpy as np
     q = parse_floats(option, text)
     if q is None or q.size != robot.dof:
         raise InvalidInput(f"`{option}` needs {robot.dof} comma-separated joint values for {robot.name}, "
@@ -140,6 +145,7 @@ def joint_values(option: str, text: str, robot: Robot, *, deg: bool = False, mm:
 
 def show_joints(q: np.ndarray, robot: Robot, *, deg: bool = False, mm: bool = False) -> tuple[list[float], list[str]]:
     """Joint values in the display units of ``--deg``/``--mm`` and those units, one per joint."""
+    import numpy as np
     rev = np.array([t == "revolute" for t in robot.joint_types])
     scale = np.where(rev, 1.0 / DEG if deg else 1.0, 1e3 if mm else 1.0)
     units = [("deg" if deg else "rad") if r else ("mm" if mm else "m") for r in rev]

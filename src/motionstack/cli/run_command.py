@@ -19,23 +19,26 @@ from dataclasses import replace
 from pathlib import Path
 from typing import IO, TYPE_CHECKING, Annotated
 
-import numpy as np
 import typer
 from rich.console import Console
 from rich.table import Table
 
 from ..errors import InvalidInput
-from ..io import SampleTable, check_samples_path, write_samples
-from ..trajectory import Samples
-from ..validation import check_choice
-from .app import app
+from .app import commands as new_commands
 from .robot_options import LimitsOpt, RobotOpt, TipOpt, UrdfOpt, joint_values, load_robot_options
 
 if TYPE_CHECKING:
+    import numpy as np
+
     from ..execute import RunChunk, RunResult
     from ..robot import Robot
 
+# numpy and the motion modules (execute, io, program) are imported inside the functions that use them:
+# start-up cost (`motionstack CMD --help` does not wait for them).
+
 __all__ = ["run"]
+
+commands = new_commands()
 
 _CONTROLLERS = ("computed-torque", "pid")
 _DYNAMICS = ("retime", "check", "off")
@@ -62,6 +65,10 @@ class _CsvRows:
         self.header = False
 
     def __call__(self, chunk: RunChunk) -> None:
+        import numpy as np
+
+        from ..io import SampleTable
+
         s = chunk.samples
         table = SampleTable(s.t, s.q, s.qd, s.qdd, torque=chunk.torque, joint_types=self.joint_types)
         names, values = table.columns(angle_unit="deg", length_unit="mm")
@@ -80,12 +87,15 @@ class _KeptSamples:
     (``points=None``: an ``--out`` format that is not streamed, JSON, NPZ, Parquet, ROS YAML)."""
 
     def __init__(self, points: int | None = PLOT_POINTS) -> None:
+
         self.points = points
         self.stride = 1
         self.seen = 0
         self.parts: dict[str, list[np.ndarray]] = {}
 
     def __call__(self, chunk: RunChunk) -> None:
+        import numpy as np
+
         n = len(chunk)
         index = np.arange(self.seen, self.seen + n)
         self.seen += n
@@ -104,7 +114,10 @@ class _KeptSamples:
 
     def result(self, result: RunResult) -> RunResult:
         """``result`` with these samples (a streamed result holds none)."""
+        import numpy as np
+
         from ..execute import ControllerResult
+        from ..trajectory import Samples
 
         a = {name: np.concatenate(p) for name, p in self.parts.items()}
         controller = ControllerResult(a["cq"], a["ctau"], a["cerr"]) if "cq" in a else None
@@ -112,7 +125,7 @@ class _KeptSamples:
                        torque=a.get("torque"), controller=controller)
 
 
-@app.command()
+@commands.command()
 def run(
     program: Annotated[Path, typer.Argument(help="program file: .pdl (PDL2) or .al (AL)")],
     robot: RobotOpt = None,
@@ -143,7 +156,8 @@ def run(
     """Run PROGRAM on a robot model: trajectories, 1 ms samples, checks, controller simulation."""
     from ..budget import DEFAULT_MAX_SAMPLES
     from ..execute import ControllerGains, ExecutionSettings, run_program
-    from ..io import OutputSet, companion_files
+    from ..io import OutputSet, SampleTable, check_samples_path, companion_files, write_samples
+    from ..validation import check_choice
 
     if not program.is_file():
         what = "is a directory" if program.is_dir() else "not found"

@@ -14,15 +14,12 @@ import warnings
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any
 
-import numpy as np
 import typer
 from rich.console import Console
 from rich.table import Table
 
 from ..errors import InvalidInput, LimitWarning
-from ..joint.point_to_point import PointToPoint, point_to_point
-from ..limits import JointLimits
-from .app import app
+from .app import commands as new_commands
 from .motion_outputs import (
     AnimateFramesOpt,
     AnimateOpt,
@@ -41,9 +38,18 @@ from .parsing import DEG, parse_floats, per_joint
 from .robot_options import LimitsOpt, RobotOpt, TipOpt, UrdfOpt, load_robot_options
 
 if TYPE_CHECKING:
+    import numpy as np
+
+    from ..joint.point_to_point import PointToPoint
+    from ..limits import JointLimits
     from ..robot import Robot
 
+# numpy and the motion modules (joint, limits) are imported inside the functions that use them:
+# start-up cost (`motionstack CMD --help` does not wait for them).
+
 __all__ = ["profile", "ptp"]
+
+commands = new_commands()
 
 _ORDERS = ("velocity", "acceleration", "jerk")
 _SUFFIX = {"velocity": "/s", "acceleration": "/s²", "jerk": "/s³"}
@@ -52,6 +58,8 @@ _SUFFIX = {"velocity": "/s", "acceleration": "/s²", "jerk": "/s³"}
 def _limits(dof: int, vmax: np.ndarray | None, amax: np.ndarray | None, jmax: np.ndarray | None,
             factor: float | np.ndarray, base: JointLimits | None = None) -> JointLimits | None:
     """The limits of the move: ``base`` (a robot's or a file's) with each given option replacing its field."""
+    from ..limits import JointLimits
+
     if base is None:
         if vmax is None and amax is None and jmax is None:
             return None
@@ -69,6 +77,8 @@ def _limits(dof: int, vmax: np.ndarray | None, amax: np.ndarray | None, jmax: np
 def _run(law: str, q0: np.ndarray, q1: np.ndarray, v0: np.ndarray | None, v1: np.ndarray | None,
          a0: np.ndarray | None, a1: np.ndarray | None, duration: float | None, lim: JointLimits | None,
          factor: float | np.ndarray, sync: str = "phase") -> PointToPoint:
+    from ..joint.point_to_point import point_to_point
+
     def scaled(x: np.ndarray | None) -> np.ndarray | None:
         return None if x is None else x * factor
 
@@ -84,6 +94,8 @@ def _run(law: str, q0: np.ndarray, q1: np.ndarray, v0: np.ndarray | None, v1: np
 
 
 def _plot(traj: PointToPoint, path: Path, units: list[str], title: str, labels: list[str] | None = None) -> None:
+    import numpy as np
+
     from ..viz.motion_figure import plot_motion_profile
 
     t = np.linspace(0.0, traj.duration, 1001)
@@ -99,6 +111,8 @@ def _floats(option: str, text: str | None, *, size: int | None = None) -> np.nda
 
 def _scale(units: list[str]) -> np.ndarray:
     """Factor SI → display unit per joint."""
+    import numpy as np
+
     return np.array([{"deg": 1.0 / DEG, "mm": 1e3}.get(u, 1.0) for u in units])
 
 
@@ -106,7 +120,7 @@ def _peak_units(units: list[str]) -> dict[str, list[str]]:
     return {n: [u + _SUFFIX[n] for u in units] for n in _ORDERS}
 
 
-@app.command()
+@commands.command()
 def profile(
     law: Annotated[str, typer.Argument(help="cubic | quintic | septic | harmonic | cycloidal | trapezoidal | double_s")],
     q0: Annotated[float, typer.Option("--q0", help="start position, rad (deg with --deg)")],
@@ -128,6 +142,8 @@ def profile(
 
     --out writes the 1 ms samples (t, q, q̇, q̈) in the format of its extension.
     """
+    import numpy as np
+
     outputs = motion_outputs(out=out, plot=plot)
 
     def arr(x: float | None) -> np.ndarray | None:
@@ -176,12 +192,14 @@ def _ptp_robot(robot: str | None, urdf: Path | None, tip: str | None, limits: Pa
 
 
 def _ratio(peak: np.ndarray, limit: Any) -> list[float | None]:
+    import numpy as np
+
     if limit is None:
         return [None] * peak.size
     return [round(float(v), 9) for v in peak / np.broadcast_to(np.asarray(limit, dtype=float), peak.shape)]
 
 
-@app.command()
+@commands.command()
 def ptp(
     q0: Annotated[str, typer.Option("--q0", help="start, comma-separated per joint (rad, m; deg/mm with --deg/--mm)")],
     q1: Annotated[str, typer.Option("--q1", help="goal, comma-separated per joint")],
