@@ -195,7 +195,7 @@ def interpolate_command(
     bc: Annotated[str, typer.Option("--bc", help="spline ends: clamped | natural | periodic")] = "clamped",
     acc: Annotated[str | None, typer.Option("--acc", help="lspb: blend acceleration; tvp: acceleration bound (one or per joint)")] = None,
     accel_time: Annotated[float | None, typer.Option("--accel-time", help="tvp: common ramp time, s")] = None,
-    exact_via: Annotated[bool, typer.Option("--exact-via", help="lspb: pass exactly through the via points (004 Fig. 5.9)")] = False,
+    exact_via: Annotated[bool, typer.Option("--exact-via", help="lspb: pass exactly through the via points [Niku, Fig. 5.9]")] = False,
     vmax: Annotated[str | None, typer.Option("--vmax", help="velocity limit(s): one value or one per joint")] = None,
     amax: Annotated[str | None, typer.Option("--amax", help="acceleration limit(s)")] = None,
     jmax: Annotated[str | None, typer.Option("--jmax", help="jerk limit(s)")] = None,
@@ -207,7 +207,7 @@ def interpolate_command(
     rate: Annotated[float, typer.Option("--rate", help="sample rate for --out and --report, Hz")] = 1000.0,
     report: ReportOpt = None,
 ) -> None:
-    """Interpolate knots with one of the multi-point methods (000 pp. 63–82, 004 §5.5)."""
+    """Interpolate knots with one of the multi-point methods [Rocco, pp. 63–82], [Niku, §5.5]."""
     import numpy as np
 
     from ..joint import METHODS, interpolate

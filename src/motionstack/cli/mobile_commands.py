@@ -1,6 +1,6 @@
-"""`motionstack mobile accessibility | plan | track` — wheeled mobile robots (REFERENCE §9).
+"""`motionstack mobile accessibility | plan | track` — wheeled mobile robots [Chowdhury].
 
-``mobile plan --out FILE.csv`` keeps the mobile schema of issue 11 (``time_s, x_m, y_m,
+``mobile plan --out FILE.csv`` keeps the mobile sample schema (``time_s, x_m, y_m,
 theta_…, phi_…, v_m_per_s, omega_…_per_s``: a vehicle has no joints, so the joint sample
 formats do not apply). ``--report FILE.html`` on ``plan`` and ``track`` writes the
 self-contained report of the pose x, y, θ against time (its derivatives by finite
@@ -41,6 +41,8 @@ mobile_app = new_commands(name="mobile", help="Wheeled mobile robots: accessibil
 #: `motionstack.mobile.MODEL_NAMES`, spelt out for the help (tests/cli/test_startup.py checks they agree).
 _MODEL_NAMES = ("unicycle", "diffdrive", "car", "car-fd", "rhombic")
 _MODEL_HELP = " | ".join(_MODEL_NAMES)
+#: The reference curves of `motionstack.mobile.references` (the same check).
+_CURVES = ("line", "ellipse", "circle", "sinusoid")
 
 
 def _model(name: str, wheelbase: float | None):  # noqa: ANN202
@@ -217,12 +219,12 @@ def _reference(text: str):  # noqa: ANN202
     from ..mobile import references
     from ..program.quoting import short_repr
 
-    if text in references.REFERENCE_NAMES:
+    if text in _CURVES:
         return getattr(references, text)()
     path = Path(text)
     if path.suffix.lower() != ".csv":
         raise InvalidInput(f"unknown `--reference` {short_repr(text, 60)}; choose one of: "
-                           f"{', '.join(references.REFERENCE_NAMES)} or a FILE.csv")
+                           f"{', '.join(_CURVES)} or a FILE.csv")
     shown = display_path(path, 60)
     body = read_text_file(path, "`--reference` file")  # missing, a directory, too large, not UTF-8
     try:

@@ -1,4 +1,4 @@
-"""`motionstack optimize`: seed 002's planar example and pose-trajectory optimisation on a robot.
+"""`motionstack optimize`: the planar example of [ZhaChen] and pose-trajectory optimisation on a robot.
 
 ``--plot`` is checked before the optimisation starts and written atomically; ``--json`` is
 strict JSON with a ``units`` object. ``pose`` takes the robot options of
@@ -52,7 +52,7 @@ def _payload(result: Any) -> dict[str, Any]:
     return {k: d[k] for k in keys if k in d}
 
 
-#: Units of each objective's value F (seed 002 eqs. 19–21); W = √det(J Jᵀ), the manipulability
+#: Units of each objective's value F [ZhaChen, eqs. 19–21]; W = √det(J Jᵀ), the manipulability
 #: of the task Jacobian in its own (model) units.
 _OBJECTIVE_UNITS = {
     "surface": "m² per unit of W (∫∫ dA / W)",
@@ -104,7 +104,7 @@ def planar3r_example_command(
     as_json: Annotated[bool, typer.Option("--json", help="print one JSON object (strict JSON, units stated)")] = False,
     plot: PlotOpt = None,
 ) -> None:
-    """Seed 002 Example 1: planar 3R (0.4, 0.4, 0.2 m), (−0.4, 0.2) → (0.4, 0.2), orientation −π/2."""
+    """The planar 3R of [ZhaChen, Example 1] (0.4, 0.4, 0.2 m), (−0.4, 0.2) → (0.4, 0.2), orientation −π/2."""
     from ..optimize import planar3r_example
 
     outputs = motion_outputs(plot=plot)
@@ -114,14 +114,14 @@ def planar3r_example_command(
     payload = _payload(result)
     payload["published"] = result.extra["published"].as_dict()
     payload["end_residuals"] = {k: float(v) for k, v in result.extra["end_residuals"].items()}
-    payload["units"] = {**_units("F of seed 002 eq. 31 (∫ |Ṗ| / W dt, W the planar arm's manipulability)"),
+    payload["units"] = {**_units("F of [ZhaChen, eq. 31] (∫ |Ṗ| / W dt, W the planar arm's manipulability)"),
                         "end_residuals": "m", "published": "as the fields above"}
     with outputs:
         if plot:
             from ..viz.optimize_figure import plot_planar_example
 
             plot_planar_example(result, outputs.path("--plot"))
-    _finish(result, payload, as_json, "planar 3R example (seed 002 §5.2)")
+    _finish(result, payload, as_json, "planar 3R example [ZhaChen, §5.2]")
 
 
 def _read_knots(path: str) -> dict[str, Any]:

@@ -47,7 +47,14 @@ from .motion_outputs import (
     write_motion_report,
     write_table,
 )
-from .robot_options import LimitsOpt, RobotOpt, TipOpt, UrdfOpt, load_robot_options
+from .robot_options import (
+    LimitsOpt,
+    RobotOpt,
+    TipOpt,
+    UrdfOpt,
+    load_robot_options,
+    warn_assumed_limits,
+)
 
 if TYPE_CHECKING:
     import numpy as np
@@ -174,7 +181,7 @@ def plan_command(
     animate: AnimateOpt = None,
     animate_frames: AnimateFramesOpt = 120,
 ) -> None:
-    """Plan a certified collision-free path from the scene's start to its goal (issue 13).
+    """Plan a certified collision-free path from the scene's start to its goal.
 
     Arm scenes: --out writes the path timed under the robot's limits (1 ms samples, format by
     extension), --report and --animate show it; --waypoints-out writes the waypoints.
@@ -188,6 +195,8 @@ def plan_command(
     outputs = motion_outputs(out=out, plot=plot, report=report, animate=animate, animate_frames=animate_frames,
                              more={"--waypoints-out": waypoints_out}, inputs=[scene_file, urdf, limits])
     scene = _with_robot(Scene.from_yaml(scene_file), robot, urdf, tip, limits)
+    if scene.is_arm and scene.robot.assumed_limits:
+        warn_assumed_limits(scene.robot)
     timed = [o for o, p in (("--out", out), ("--report", report), ("--animate", animate)) if p is not None]
     if timed and not scene.is_arm:
         raise InvalidInput(f"`{timed[0]}` times the path on a robot; scene {scene.name!r} is a C-space scene "

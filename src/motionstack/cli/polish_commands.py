@@ -131,7 +131,7 @@ def fit_command(
                                                "d_sum": "mm² (w_h·h² + Σ wᵢ·dᵢ²)", "residuals": "mm (null: missing row)",
                                                "h": "mm (null: no height point)", "used": "count"}}))
         return
-    table = Table(title="optimal template fit (seed 002 eq. 32)")
+    table = Table(title="optimal template fit [ZhaChen, eq. 32]")
     table.add_column("quantity")
     table.add_column("value", justify="right")
     for k in ("dx", "dy", "rotation_deg", "d_sum", "used"):

@@ -51,7 +51,7 @@ if TYPE_CHECKING:
 # start-up cost (a command's --help does not wait for them).
 
 __all__ = ["HELP", "LimitsOpt", "RobotOpt", "TipOpt", "UrdfOpt", "joint_values", "load_robot_options",
-           "show_joints"]
+           "show_joints", "warn_assumed_limits"]
 
 HELP = "see `motionstack robots --help` and motionstack.cli.robot_options"
 _NAMES = "puma560, ur5, planar2r, planar3r, scara, arm7"
@@ -96,8 +96,9 @@ def load_robot_options(robot: str | None, urdf: Path | None = None, tip: str | N
 
     Notes
     -----
-    The model's warning about assumed limits is printed only when limits are still
-    assumed after ``--limits`` was applied.
+    The model's warning about assumed limits becomes one short line
+    (:func:`warn_assumed_limits`), printed only when limits are still assumed after
+    ``--limits`` was applied.
     """
     from ..io import load_limits
     from ..robot import Robot, load
@@ -120,10 +121,20 @@ def load_robot_options(robot: str | None, urdf: Path | None = None, tip: str | N
         arm = Robot.from_urdf(urdf, tip=tip) if urdf is not None else load(robot if robot is not None else default)
     if limits is not None:
         arm = arm.with_limits(load_limits(limits, arm.dof))
-    if arm.assumed_limits:
-        for w in caught:
+    for w in caught:  # the model's own (long) assumed-limits warning is replaced by the line below
+        if not issubclass(w.category, LimitWarning):
             warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
+    if arm.assumed_limits:
+        warn_assumed_limits(arm)
     return arm
+
+
+def warn_assumed_limits(robot: Robot) -> None:
+    """One short :class:`~motionstack.LimitWarning` line: which limits of ``robot`` are assumed, how to give them."""
+    from ..robot.assumed_limits import assumed_limits_summary
+
+    warnings.warn(f"{assumed_limits_summary(robot.name, robot.assumed_limits)} — give them with `--limits FILE` "
+                  "(`motionstack robots --help`)", LimitWarning, stacklevel=2)
 
 
 def joint_values(option: str, text: str, robot: Robot, *, deg: bool = False, mm: bool = False) -> np.ndarray:

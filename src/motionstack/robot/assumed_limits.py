@@ -20,7 +20,7 @@ recorded in :attr:`Robot.assumed_limits <motionstack.robot.Robot.assumed_limits>
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import replace
 
 import numpy as np
@@ -34,6 +34,7 @@ __all__ = [
     "INERTIA_SAMPLES",
     "JERK_PER_ACCELERATION",
     "assume_missing_limits",
+    "assumed_limits_summary",
     "worst_case_inertia",
 ]
 
@@ -118,6 +119,19 @@ def assume_missing_limits(
     if not assumed:
         return limits, (), []
     return replace(limits, acceleration=acc, jerk=jerk), tuple(assumed), notes
+
+
+def assumed_limits_summary(name: str, fields: Sequence[str]) -> str:
+    """One short line saying which limits of robot ``name`` are assumed (the warning has the values).
+
+    Examples
+    --------
+    >>> assumed_limits_summary("arm7", ("acceleration", "jerk"))
+    'arm7: assumed joint limits for acceleration and jerk (the model gives none)'
+    """
+    names = list(dict.fromkeys(fields))
+    listed = ", ".join(names[:-1]) + " and " + names[-1] if len(names) > 1 else "".join(names)
+    return f"{name}: assumed joint limits for {listed} (the model gives none)"
 
 
 def _values(v: FloatArray) -> str:
