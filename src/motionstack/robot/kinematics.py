@@ -308,7 +308,7 @@ class KinematicsMethods(JointArguments):
 
         Notes
         -----
-        [ZhaChen, §3.3.1, eq. 11]; for a planar 3R arm W = l1·l2·|sin θ2|.
+        [ZhaChen, §3.3.1, eq. 8]; for a planar 3R arm W = l1·l2·|sin θ2|.
         """
         J, single = self._task_jacobian(q, axes)
         W = manipulability(J)
