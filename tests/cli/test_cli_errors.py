@@ -62,7 +62,11 @@ def test_long_messages_are_cut_to_one_short_line(capsys):
 # "loading" and waits inside that import, so the parent's SIGINT lands in the window the
 # test is about (no sleep that a loaded machine can outlast, or fall short of).
 _GATED_CONSOLE = """
-import importlib.abc, sys
+import importlib.abc, signal, sys
+
+# Ctrl-C raises KeyboardInterrupt, as in a terminal, even when the test run was started in the
+# background (a shell starts background jobs with SIGINT ignored, and children inherit that).
+signal.signal(signal.SIGINT, signal.default_int_handler)
 
 class _Gate(importlib.abc.MetaPathFinder):
     def find_spec(self, name, path=None, target=None):
