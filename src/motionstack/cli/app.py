@@ -6,7 +6,7 @@ from typing import Annotated, Any
 
 import typer
 
-from .lazy_group import LazyGroup
+from .lazy_group import HelpFlagGroup, LazyGroup
 
 __all__ = ["app", "commands"]
 
@@ -22,7 +22,7 @@ app = typer.Typer(
 
 def commands(**options: Any) -> typer.Typer:
     """The Typer a command module defines its commands on (listed in :data:`.registry.COMMANDS`)."""
-    return typer.Typer(add_completion=False, pretty_exceptions_enable=False, **options)
+    return typer.Typer(add_completion=False, pretty_exceptions_enable=False, **{"cls": HelpFlagGroup, **options})
 
 
 def _show_version(value: bool) -> None:

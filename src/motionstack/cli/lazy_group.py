@@ -17,7 +17,7 @@ import typer.main
 
 from .registry import COMMANDS, CommandEntry, entry
 
-__all__ = ["LazyGroup", "load_command"]
+__all__ = ["HelpFlagGroup", "LazyGroup", "load_command"]
 
 _built: dict[str, Any] = {}  # command name -> its click command, once imported
 
@@ -34,7 +34,21 @@ def load_command(item: CommandEntry) -> Any:
     return _built[item.name]
 
 
-class LazyGroup(typer.core.TyperGroup):
+class HelpFlagGroup(typer.core.TyperGroup):
+    """A group whose own ``--help``, when not given, is ``False`` rather than ``None``.
+
+    Typer coerces a ``None`` flag through pydantic on the way to a subcommand, and importing
+    pydantic for that alone costs ``motionstack CMD --help`` about 0.1 s.
+    """
+
+    def get_help_option(self, ctx: Any) -> Any:
+        option = super().get_help_option(ctx)
+        if option is not None and option.default is None:
+            option.default = False
+        return option
+
+
+class LazyGroup(HelpFlagGroup):
     """A :class:`typer.core.TyperGroup` whose commands come from the registry, imported on demand."""
 
     _listing = False  # True while the help is written: commands are then the registry's stubs
