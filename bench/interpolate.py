@@ -1,6 +1,6 @@
 """Benchmark: multi-point interpolation against scipy.interpolate.CubicSpline (same run).
 
-Issue 3: a spline through 1,000 knots × 7 joints and through 100,000 knots × 1 joint —
+Cases: a spline through 1,000 knots × 7 joints and through 100,000 knots × 1 joint —
 build time and sampling rate at 1 kHz (position, velocity, acceleration and jerk, as
 ``Trajectory.sample`` returns them; scipy needs one call per derivative) — beside
 ``CubicSpline`` with the same (clamped) ends; and ``min_time_spline`` on 20 knots × 7

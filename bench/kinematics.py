@@ -4,8 +4,8 @@ Run ``python bench/kinematics.py`` (``--quick`` for a short run). Prints rates f
 N = 10,000 configurations: vectorised FK and Jacobians (puma560, ur5) against a per-sample
 pinocchio loop; closed-form IK in batch (all branches) and per pose; numeric IK median time
 per solve (ur5, 7-DOF arm7) to 1e-9 m / 1e-9 rad, single and batched (compiled with numba;
-serial and threaded batch), the goals of issue 10, and the numba compile time of the first
-call with and without the on-disk cache; inverse dynamics samples per second. Where
+serial and threaded batch) against its goals (``GOAL_*`` below), and the numba compile time
+of the first call with and without the on-disk cache; inverse dynamics samples per second. Where
 Robotics Toolbox for Python imports (``roboticstoolbox``), its ``ikine_a``, ``ikine_LM``
 (C++) and ``rne`` are timed in the same run.
 """
@@ -30,7 +30,8 @@ from motionstack.robot.compiled_kinematics import fk_jacobian, lm_batch
 from motionstack.robot.numeric_ik import IKModel
 from motionstack.spatial import pose_distance
 
-#: Goals of issue 10 (numeric IK at compiled speed), µs per solve and poses per second.
+#: Goals for numeric IK at compiled speed: median µs per solve from a random seed and from a
+#: seed within ~0.1 rad, and poses per second of the batch from near seeds.
 GOAL_RANDOM_US, GOAL_NEAR_US, GOAL_BATCH_RATE = 40.0, 10.0, 50_000.0
 
 

@@ -2,7 +2,7 @@
 
 Run:  PYTHONPATH=src python bench/mobile.py [--problems 1000]
 
-Goal (issue 14): ≥ 10× the simulation throughput of a Python-per-step simulator
+Goal: ≥ 10× the simulation throughput of a Python-per-step simulator
 (Robotics Toolbox's Bicycle/Unicycle step ≈ 8–11 µs ⇒ ≈ 100 simulated s per wall s at
 1 kHz), i.e. ≥ 1000 simulated seconds per wall second.
 """

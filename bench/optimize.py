@@ -1,4 +1,5 @@
-"""Wall time of seed 002's examples: the planar 3R (SLSQP, 20 starts) and the PUMA 560 weld path.
+"""Wall time of the pose-optimisation examples of [ZhaChen, §5.2]: the planar 3R (SLSQP, 20 starts)
+and the PUMA 560 weld path.
 
 Run: PYTHONPATH=src python bench/optimize.py
 """

@@ -1,4 +1,4 @@
-"""Benchmark of issue 13: (a) narrow passage, (b) 7-D hypercube, (c) UR5 among boxes.
+"""Planning benchmark: (a) narrow passage, (b) 7-D hypercube, (c) UR5 among boxes.
 
 50 seeded runs each (``--runs``): success rate, median search time and total solve time
 (search + certified shortcutting), path length before/after shortcutting, certified

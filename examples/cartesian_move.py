@@ -1,8 +1,9 @@
 """A Cartesian line then an arc on a PUMA 560, inverted at 10 ms and micro-interpolated to 1 ms.
 
-Shows the pieces of REFERENCE §5 and §1 working together: paths by arc length, SLERP
-orientation, synchronised timing under Cartesian limits, closed-form IK on one branch, the
-1 ms spline and its deviation from the true path.
+Shows the pieces of Cartesian planning ([Rocco, pp. 83–97], [Niku, §5.6]; theory:
+docs/theory/cartesian.md) working together: the over-fly of [Niku, §5.6], paths by arc
+length, SLERP orientation, synchronised timing under Cartesian limits, closed-form IK on one
+branch, the 1 ms spline and its deviation from the true path.
 
     python examples/cartesian_move.py
 """
@@ -26,7 +27,7 @@ from motionstack.spatial import rotz
 
 def main() -> None:
     tr = overfly([3, 3], [1, 9], [8, 9], 1.0, 2.0, depart=3.0)
-    print(f"over-fly (004): ΔT = {tr.duration:g} s, A′ = {tr.depart_point.round(4).tolist()}, C′ = {tr.land_point.tolist()}")
+    print(f"over-fly [Niku, §5.6]: ΔT = {tr.duration:g} s, A′ = {tr.depart_point.round(4).tolist()}, C′ = {tr.land_point.tolist()}")
 
     puma = load("puma560")
     q0 = np.array([0.1, -0.6, 0.3, 0.2, 0.9, 0.1])

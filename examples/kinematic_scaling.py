@@ -1,4 +1,4 @@
-"""Kinematic scaling of the four textbook laws (REFERENCE §2, 000 pp. 60–62).
+"""Kinematic scaling of the four textbook laws ([Rocco, pp. 50–56], worked example p. 56).
 
 A joint moves from 10° to 50° with |q̇| ≤ 30°/s and |q̈| ≤ 80°/s². For each law we find
 the smallest duration that meets both limits, say which limit binds, check the peaks of
@@ -28,7 +28,7 @@ LAWS = ("cubic", "quintic", "harmonic", "cycloidal")
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description="Kinematic scaling example (REFERENCE §2)")
+    parser = argparse.ArgumentParser(description="Kinematic scaling example [Rocco, pp. 50–56]")
     parser.add_argument("--out", default="demo-output", help="folder for the figure")
     args = parser.parse_args()
     out = Path(args.out)

@@ -1,9 +1,9 @@
-"""001's parking manoeuvres and a tracking run, end to end (REFERENCE §9).
+"""Parking manoeuvres and a tracking run, end to end ([Chowdhury]; theory: docs/theory/mobile.md).
 
-Plans the two manoeuvres of 001 question 5.1 for a rear-driven car (Cartesian polynomials),
+Plans the two manoeuvres of [Chowdhury, Q. 5.1] for a rear-driven car (Cartesian polynomials),
 times them under |v| ≤ 1 m/s, |φ̇| ≤ 1 rad/s (uniform and time-optimal), tracks the
 parallel one with input–output linearisation under perturbations, and prints the
-accessibility ranks of 001 question 3.
+accessibility ranks of [Chowdhury, Q. 3].
 """
 
 import numpy as np

@@ -1,8 +1,9 @@
 """Multi-point joint interpolation: the lecture's worked example with every method.
 
-000 pp. 63–82 and REFERENCE §4: t = 0, 2, 4, 8, 10 s; q = 10, 20, 0, 30, 40°. Then the
-same points timed by velocity/acceleration limits, and the spline's minimum travel time
-against the best uniform time scaling.
+The example of [Rocco, pp. 65–79] (methods: [Rocco, pp. 63–82], [Niku, §5.5]; theory:
+docs/theory/multi-point.md): t = 0, 2, 4, 8, 10 s; q = 10, 20, 0, 30, 40°. Then the same
+points timed by velocity/acceleration limits, and the spline's minimum travel time against
+the best uniform time scaling.
 
 Run: ``python examples/multipoint_interpolation.py [--out DIR]`` (DIR: write one figure
 per method).

@@ -1,4 +1,4 @@
-"""Plan through the 0.02-wide gap of issue 13's benchmark (a) with several planners.
+"""Plan through the 0.02-wide gap of the narrow-passage benchmark with several planners.
 
 Every path is certified: its clearance is a proven lower bound on the distance to the
 walls along the whole path, not a property of samples.

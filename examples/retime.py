@@ -1,8 +1,8 @@
 """Time-optimal retiming of a UR5 waypoint path, beside uniform and variable dynamic scaling.
 
 A not-a-knot spline through five joint waypoints is timed three ways under the same torque
-limits (REFERENCE §3): the seed's uniform stretch ``k`` (one factor for the whole motion),
-variable scaling (slow down only where torque saturates), and TOPP-RA's time-optimal
+limits ([Rocco, pp. 57–62]): the lecture's uniform stretch ``k`` (one factor for the whole
+motion), variable scaling (slow down only where torque saturates), and TOPP-RA's time-optimal
 timing with velocity, acceleration and torque limits; then once more with a jerk limit.
 Every result is verified at 1 ms samples by the constraint layer.
 

@@ -1,7 +1,9 @@
 """User-facing text names its sources by bibliography key, never by internal numbering.
 
 Docstrings are the API reference and messages reach the user, so no docstring or string
-literal in ``src/`` — and no page of ``docs/`` or the README — may name a tracker issue
+literal in ``src/`` — no page of ``docs/`` or the README, no docstring, string or comment of
+the benchmarks (``bench/*.py``), the examples (``examples/**``) or the tools (``tools/*.py``),
+and no line of the example programs, scenes and data files — may name a tracker issue
 ("issue 16"), a source document by file number ("000 pp. 63–82", "seed 002 §3.3.1",
 "001's planar arm") or the maintainers' private formula notes. Sources are cited as
 ``[Key, page or section]`` with a key defined in ``docs/bibliography.md``.
@@ -10,7 +12,9 @@ literal in ``src/`` — and no page of ``docs/`` or the README — may name a tr
 from __future__ import annotations
 
 import ast
+import io
 import re
+import tokenize
 from pathlib import Path
 
 import pytest
@@ -18,6 +22,11 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 SRC = ROOT / "src" / "motionstack"
 DOCS = ROOT / "docs"
+#: Shipped beside the package and read by users: benchmarks, examples, tools.
+SCRIPTS = [ROOT / "bench", ROOT / "tools"]
+EXAMPLES = ROOT / "examples"
+#: Example files read as text, every line (programs, scenes, positions, waypoints, jobs).
+EXAMPLE_TEXT_SUFFIXES = {".pdl", ".al", ".yaml", ".yml", ".csv", ".jsonl", ".json", ".md", ".txt"}
 BIBLIOGRAPHY = DOCS / "bibliography.md"
 
 # A source-document number: 000, 001, 002, 004 standing alone (not 0.001, 20,001, #000,
@@ -47,11 +56,32 @@ def _python_strings(path: Path) -> list[tuple[int, str]]:
     return out
 
 
+def _python_comments(path: Path) -> list[tuple[int, str]]:
+    """Every comment of a module, with its line."""
+    tokens = tokenize.generate_tokens(io.StringIO(path.read_text(encoding="utf-8")).readline)
+    return [(tok.start[0], tok.string) for tok in tokens if tok.type == tokenize.COMMENT]
+
+
+def _script_files() -> list[Path]:
+    files = [path for folder in SCRIPTS for path in folder.glob("*.py")]
+    return sorted([*files, *EXAMPLES.rglob("*.py")])
+
+
+def _example_text_files() -> list[Path]:
+    return sorted(p for p in EXAMPLES.rglob("*") if p.is_file() and p.suffix.lower() in EXAMPLE_TEXT_SUFFIXES)
+
+
 def _texts() -> list[tuple[str, int, str]]:
     texts = []
     for path in sorted(SRC.rglob("*.py")):
         rel = str(path.relative_to(ROOT))
         texts += [(rel, line, s) for line, s in _python_strings(path)]
+    for path in _script_files():
+        rel = str(path.relative_to(ROOT))
+        texts += [(rel, line, s) for line, s in [*_python_strings(path), *_python_comments(path)]]
+    for path in _example_text_files():
+        for line, s in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
+            texts.append((str(path.relative_to(ROOT)), line, s))
     for path in sorted([*DOCS.rglob("*.md"), ROOT / "README.md"]):
         if path.is_file():
             for line, s in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
@@ -70,6 +100,18 @@ def test_no_internal_numbering(what: str) -> None:
         for match in pattern.finditer(text):
             hits.append(f"{where}:{line}: {match.group(0)!r} in {text.strip()[:100]!r}")
     assert not hits, f"{len(hits)} texts name {what} (cite a bibliography key instead):\n" + "\n".join(hits)
+
+
+def test_scripts_and_examples_are_checked() -> None:
+    """The benchmarks, tools, example scripts and example programs are among the texts checked."""
+    where = {w for w, _, _ in TEXTS}
+    for expected in ("bench/plan.py", "tools/kernels.py", "examples/mobile_parking.py",
+                     "examples/programs/pack.pdl", "examples/programs/al_demo.al",
+                     "examples/scenes/narrow_passage.yaml"):
+        if (ROOT / expected).is_file():
+            assert expected in where, expected
+    comments = {(w, t) for w, _, t in TEXTS if t.startswith("#")}
+    assert any(w.startswith(("bench/", "examples/")) for w, _ in comments), "comments of scripts are not checked"
 
 
 def test_bibliography_defines_keys() -> None:

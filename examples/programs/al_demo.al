@@ -1,4 +1,4 @@
--- The AL forms of Craig, Introduction to Robotics, §5.7 (seed 004). The frames A, B, C
+-- The AL forms of [Niku, §5.7] (after Craig, Introduction to Robotics). The frames A, B, C
 -- and D come from al_demo_positions.yaml; the arm starts at A.
 move ARM to A;
 move ARM to C with duration = 3*seconds;              -- joint space, 3 s

@@ -1,4 +1,4 @@
-# A map in the style of seed 001, question 4: a 35 x 25 workspace with rectangular
+# A map in the style of [Chowdhury, Q. 4]: a 35 x 25 workspace with rectangular
 # obstacles imposed on it, a start and an end point (units: map cells).
 name: grid_001
 space: {bounds: [[0, 35], [0, 25]]}

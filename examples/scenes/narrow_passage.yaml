@@ -1,5 +1,5 @@
-# Benchmark (a) of issue 13: the unit square, a wall at x in [0.48, 0.52] with a
-# 0.02-wide gap off centre (y in [0.79, 0.81]).
+# The narrow-passage planning benchmark, case (a) of bench/plan.py: the unit square, a
+# wall at x in [0.48, 0.52] with a 0.02-wide gap off centre (y in [0.79, 0.81]).
 name: narrow_passage
 space: {bounds: [[0, 1], [0, 1]]}
 obstacles:
