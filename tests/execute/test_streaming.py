@@ -49,7 +49,8 @@ def _same_arrays(res, samples, torque, controller):
         assert np.array_equal(getattr(res.controller, f), getattr(controller, f)), f
 
 
-@pytest.mark.parametrize("law", ["computed_torque", "pid"])
+# PID in the default run; the computed-torque case (~6 s, the same chunking) in the slow stage
+@pytest.mark.parametrize("law", [pytest.param("computed_torque", marks=pytest.mark.slow), "pid"])
 def test_fifty_cycles_chunked_equal_one_pass_exactly(law):
     """Chunks of 997 samples (cut inside motions, fly windows and delays) change no number."""
     whole = _short(50, ONE_PASS, law)

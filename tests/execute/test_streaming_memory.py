@@ -34,3 +34,10 @@ def test_thousand_cycles_stream_in_flat_memory(tmp_path):
     assert rows > 3_000_000  # 1,000 cycles of about 3.4 s at 1 ms, all written
     assert rss[1000] < 300, rss
     assert rss[1000] - rss[10] < 40, rss  # flat: the samples are not held (in memory they would be ~1.5 GB)
+
+
+def test_hundred_cycles_stream_in_flat_memory(tmp_path):
+    """The default run's case of the memory check above: 10 and 100 cycles, the same peak."""
+    rss = {n: peak_rss_mb(n, tmp_path / f"s{n}.csv") for n in (10, 100)}
+    assert rss[100] < 300, rss
+    assert rss[100] - rss[10] < 40, rss  # 100 cycles held in memory would be ~150 MB more

@@ -56,7 +56,8 @@ def test_trapezoidal_at_own_minimum_reproducer():
     assert m.sample(m.duration).q[0, 0] == pytest.approx(h, abs=1e-12)
 
 
-@pytest.mark.parametrize("law", ["double_s", "trapezoidal"])
+# double-S (against Ruckig) in the default run; the trapezoidal sweep (~8 s) in the slow stage
+@pytest.mark.parametrize("law", ["double_s", pytest.param("trapezoidal", marks=pytest.mark.slow)])
 def test_random_short_moves_with_boundary_velocities(law):
     """1000 seeded short moves with boundary velocities: none refused; Ruckig's durations (double-S)."""
     rng = np.random.default_rng(20261215)

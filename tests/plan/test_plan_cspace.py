@@ -96,7 +96,9 @@ def test_start_in_collision_is_infeasible():
     assert res.status is PlanStatus.INFEASIBLE and "start" in res.reason
 
 
-@pytest.mark.parametrize("planner,options", [("rrtstar", {"max_nodes": 300}), ("prm", {}), ("lazy-prm", {}),
+# RRT* (~14 s) in the slow stage; the other planners of the sweep in the default run
+@pytest.mark.parametrize("planner,options", [pytest.param("rrtstar", {"max_nodes": 300}, marks=pytest.mark.slow),
+                                             ("prm", {}), ("lazy-prm", {}),
                                              ("rrt-connect", {"compiled": False})])
 def test_every_planner_returns_a_certified_path(planner, options):
     s = Scene.cspace([[0, 1], [0, 1]], [CBox([0.45, 0.0], [0.55, 0.7]), CBall([0.3, 0.8], 0.08)], [0.1, 0.2], [0.9, 0.2])

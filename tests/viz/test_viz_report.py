@@ -19,7 +19,10 @@ pytest.importorskip("plotly")
 
 PROGRAM = "\n".join(["PROGRAM demo", *(f"  -- line {i} <&>" for i in range(2, 8)), "  MOVE TO feeder",
                      *(f"  -- line {i}" for i in range(9, 12)), "  MOVE TO table", "  -- 13", "  -- 14", "END demo"])
-BROWSER_TIMEOUT = 60  # s, for one chromium run (it takes 3-10 s on two shared cores)
+#: s, a deadline for a hung chromium, not a wait: the page runs on virtual time
+#: (--virtual-time-budget), so what it draws does not depend on the load; one run takes
+#: 3-10 s on two shared cores, more under a parallel test run.
+BROWSER_TIMEOUT = 300
 
 
 def _report(path, **kwargs):
@@ -103,6 +106,7 @@ def _console_errors(log: str, dom: str) -> list[str]:
     return found
 
 
+@pytest.mark.slow   # a second browser run; the report itself stays in the default run
 def test_console_error_detection_works(tmp_path):
     """The negative control: a page that throws is caught by the checks used below."""
     bad = tmp_path / "bad.html"
