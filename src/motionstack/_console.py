@@ -1,7 +1,8 @@
 """The ``motionstack`` console script: Ctrl-C while the command line loads exits quietly.
 
-Importing the command line (pinocchio, typer, rich) takes most of a second; a Ctrl-C in
-that window is one line on stderr and exit code 130, like a Ctrl-C during a command.
+Importing the command line (typer, rich) takes a tenth of a second — a command's own
+modules load when it runs; a Ctrl-C in that window is one line on stderr and exit code
+130, like a Ctrl-C during a command.
 """
 
 from __future__ import annotations

@@ -30,8 +30,8 @@ if TYPE_CHECKING:
     from ..mobile import Perturbation
     from ..trajectory import Samples
 
-# numpy and the motion modules (mobile, io, program) are imported inside the functions that use them:
-# start-up cost (`motionstack CMD --help` does not wait for them).
+# numpy and the motion modules (mobile, io, program) are imported inside the functions that use
+# them: start-up cost (`motionstack CMD --help` does not wait for them).
 
 __all__ = ["mobile_app"]
 

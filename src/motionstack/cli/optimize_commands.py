@@ -21,8 +21,8 @@ from .app import commands as new_commands
 from .motion_outputs import PlotOpt, dumps, motion_outputs
 from .robot_options import LimitsOpt, RobotOpt, TipOpt, UrdfOpt, load_robot_options
 
-# numpy and the motion modules are imported inside the functions that use them:
-# start-up cost (`motionstack CMD --help` does not wait for them).
+# numpy and the motion modules are imported inside the functions that use them: start-up cost
+# (`motionstack CMD --help` does not wait for them).
 
 __all__ = ["optimize_app"]
 

@@ -61,8 +61,8 @@ if TYPE_CHECKING:
 
     from ..plan import Scene
 
-# numpy and the planning modules (plan: numba kernels, coal; io) are imported inside the functions that use them:
-# start-up cost (`motionstack CMD --help` does not wait for them).
+# numpy and the planning modules (plan: numba kernels, coal; io) are imported inside the
+# functions that use them: start-up cost (`motionstack CMD --help` does not wait for them).
 
 __all__ = ["plan_command"]
 

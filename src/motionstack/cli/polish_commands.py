@@ -37,8 +37,8 @@ from .robot_options import LimitsOpt, RobotOpt, TipOpt, UrdfOpt, load_robot_opti
 if TYPE_CHECKING:
     import numpy as np
 
-# numpy and the motion modules are imported inside the functions that use them:
-# start-up cost (`motionstack CMD --help` does not wait for them).
+# numpy and the motion modules are imported inside the functions that use them: start-up cost
+# (`motionstack CMD --help` does not wait for them).
 
 __all__ = ["polish_app"]
 

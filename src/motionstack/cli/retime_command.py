@@ -46,8 +46,8 @@ if TYPE_CHECKING:
     from ..limits import JointLimits
     from ..robot import Robot
 
-# numpy, scipy and the motion modules (dynamics, robot, io) are imported inside the functions that use them:
-# start-up cost (`motionstack CMD --help` does not wait for them).
+# numpy, scipy and the motion modules (dynamics, robot, io) are imported inside the functions
+# that use them: start-up cost (`motionstack CMD --help` does not wait for them).
 
 __all__ = ["retime_command"]
 

@@ -36,8 +36,8 @@ if TYPE_CHECKING:
 
     from ..robot import Robot
 
-# numpy, pinocchio (`motionstack.robot`) and `motionstack.spatial` are imported inside the functions that use them:
-# start-up cost (`motionstack CMD --help` does not wait for them).
+# numpy, pinocchio (`motionstack.robot`) and `motionstack.spatial` are imported inside the
+# functions that use them: start-up cost (`motionstack CMD --help` does not wait for them).
 
 __all__ = ["fk", "ik", "robots"]
 

@@ -33,8 +33,8 @@ if TYPE_CHECKING:
     from ..execute import RunChunk, RunResult
     from ..robot import Robot
 
-# numpy and the motion modules (execute, io, program) are imported inside the functions that use them:
-# start-up cost (`motionstack CMD --help` does not wait for them).
+# numpy and the motion modules (execute, io, program) are imported inside the functions that use
+# them: start-up cost (`motionstack CMD --help` does not wait for them).
 
 __all__ = ["run"]
 
