@@ -44,14 +44,9 @@ def _file(tmp_path, reader, data: bytes):
 
 
 # Known defects of a reader's own messages (not of the YAML loader): strict, so a fix shows.
-_KNOWN = {("scene", "passwd-like"): "plan.scene_file quotes the whole top-level value (`got {value!r}`) unbounded"}
-
-
 @pytest.mark.parametrize("kind", sorted(YAML_KINDS))
 @pytest.mark.parametrize("reader", sorted(READERS))
-def test_hostile_yaml_is_a_result_or_one_line_error(reader, kind, tmp_path, request):
-    if (reader, kind) in _KNOWN:
-        request.applymarker(pytest.mark.xfail(reason=_KNOWN[reader, kind], strict=True))
+def test_hostile_yaml_is_a_result_or_one_line_error(reader, kind, tmp_path):
     api(READERS[reader], _file(tmp_path, reader, YAML_KINDS[kind]), check_result=False)
 
 
@@ -160,5 +155,5 @@ def test_yaml_bombs_stay_under_one_gib_and_a_few_seconds():
     assert proc.returncode == 0, proc.stderr[-2000:]
     results = json.loads(proc.stdout.strip().splitlines()[-1])
     bad = {k: v for k, v in results.items()
-           if (v[0] not in ("ok", "error") and tuple(k.split("/")) not in _KNOWN) or v[1] > 5.0}
+           if v[0] not in ("ok", "error") or v[1] > 5.0}
     assert not bad, bad

@@ -38,6 +38,7 @@ import numpy as np
 from ..errors import InvalidInput, MotionError, Unreachable
 from ..io.text_file import read_text_file
 from ..io.yaml_loader import YamlDocument, load_yaml_document
+from ..program.quoting import short_repr
 from ..robot import MODEL_NAMES, Robot, load
 from ..spatial import position_to_pose
 from .obstacles import CBall, CBox, CPolygon, WBox, WCylinder, WMesh, WSphere, pose_from_xyz_rpy
@@ -90,11 +91,11 @@ def _numbers(loc: _Locator, path: tuple[Any, ...], value: Any, size: int | None 
     try:
         a = np.asarray(value, dtype=float)
     except (TypeError, ValueError):
-        raise loc.fail(path, f"must be {'a list of numbers' if ndim == 1 else 'a list of lists of numbers'}, got {value!r}") from None
+        raise loc.fail(path, f"must be {'a list of numbers' if ndim == 1 else 'a list of lists of numbers'}, got {short_repr(value)}") from None
     if a.ndim != ndim:
-        raise loc.fail(path, f"must be {'a list of numbers' if ndim == 1 else 'a list of [x, y] pairs'}, got {value!r}")
+        raise loc.fail(path, f"must be {'a list of numbers' if ndim == 1 else 'a list of [x, y] pairs'}, got {short_repr(value)}")
     if not np.all(np.isfinite(a)):
-        raise loc.fail(path, f"must be finite numbers, got {value!r}")
+        raise loc.fail(path, f"must be finite numbers, got {short_repr(value)}")
     if size is not None and a.shape[0] != size:
         raise loc.fail(path, f"expected {size} values, got {a.shape[0]}")
     return a
@@ -102,7 +103,7 @@ def _numbers(loc: _Locator, path: tuple[Any, ...], value: Any, size: int | None 
 
 def _mapping(loc: _Locator, path: tuple[Any, ...], value: Any, allowed: tuple[str, ...], required: tuple[str, ...]) -> dict:
     if not isinstance(value, dict):
-        raise loc.fail(path, f"must be a mapping with keys {', '.join(allowed)}, got {value!r}")
+        raise loc.fail(path, f"must be a mapping with keys {', '.join(allowed)}, got {short_repr(value)}")
     unknown = [k for k in value if k not in allowed]
     if unknown:
         raise loc.fail(path + (unknown[0],), f"unknown key; valid keys: {', '.join(allowed)}")
@@ -121,15 +122,15 @@ def _build(data: Any, loc: _Locator, base_dir: Path) -> Scene:
     if "robot" in top:
         name = top["robot"]
         if not isinstance(name, str) or name not in MODEL_NAMES:
-            raise loc.fail(("robot",), f"unknown robot {name!r}; built-in models: {', '.join(MODEL_NAMES)}")
+            raise loc.fail(("robot",), f"unknown robot {short_repr(name)}; built-in models: {', '.join(MODEL_NAMES)}")
         robot = load(name)
     elif "urdf" in top:
         if not isinstance(top["urdf"], str):
-            raise loc.fail(("urdf",), f"must be a file name, got {top['urdf']!r}")
+            raise loc.fail(("urdf",), f"must be a file name, got {short_repr(top['urdf'])}")
         urdf = (base_dir / top["urdf"]).resolve()
         tip = top.get("tip")
         if tip is not None and not isinstance(tip, str):
-            raise loc.fail(("tip",), f"must be a link name, got {tip!r}")
+            raise loc.fail(("tip",), f"must be a link name, got {short_repr(tip)}")
         try:
             robot = Robot.from_urdf(urdf, tip=tip)
         except MotionError as exc:
@@ -138,7 +139,7 @@ def _build(data: Any, loc: _Locator, base_dir: Path) -> Scene:
         raise loc.fail(("tip",), "`tip` applies to a `urdf` robot")
     for key in ("link_radius", "margin"):
         if key in top and not isinstance(top[key], int | float):
-            raise loc.fail((key,), f"must be a number, got {top[key]!r}")
+            raise loc.fail((key,), f"must be a number, got {short_repr(top[key])}")
 
     bounds = None
     if "space" in top:
@@ -156,7 +157,7 @@ def _build(data: Any, loc: _Locator, base_dir: Path) -> Scene:
     if obstacles_raw is None:
         obstacles_raw = []
     if not isinstance(obstacles_raw, list):
-        raise loc.fail(("obstacles",), f"must be a list of shapes, got {obstacles_raw!r}")
+        raise loc.fail(("obstacles",), f"must be a list of shapes, got {short_repr(obstacles_raw)}")
     obstacles = [_obstacle(loc, k, item, robot is not None, base_dir) for k, item in enumerate(obstacles_raw)]
     start = _endpoint(loc, "start", top["start"], dof, robot)
     goal = _endpoint(loc, "goal", top["goal"], dof, robot, near=start)
@@ -177,7 +178,7 @@ def _obstacle(loc: _Locator, k: int, item: Any, arm: bool, base_dir: Path) -> An
     shapes = _SHAPES_W if arm else _SHAPES_C
     path: tuple[Any, ...] = ("obstacles", k)
     if not isinstance(item, dict) or len(item) != 1:
-        raise loc.fail(path, f"must be a one-key mapping — one of {', '.join(shapes)} — got {item!r}")
+        raise loc.fail(path, f"must be a one-key mapping — one of {', '.join(shapes)} — got {short_repr(item)}")
     kind, spec = next(iter(item.items()))
     if kind not in shapes:
         what = "an arm scene" if arm else "a C-space scene"
@@ -205,7 +206,7 @@ def _obstacle(loc: _Locator, k: int, item: Any, arm: bool, base_dir: Path) -> An
                              m["radius"], m["length"])
         m = _mapping(loc, path, spec, ("file", "pose", "scale"), ("file",))
         if not isinstance(m["file"], str):
-            raise loc.fail(path + ("file",), f"must be a file name, got {m['file']!r}")
+            raise loc.fail(path + ("file",), f"must be a file name, got {short_repr(m['file'])}")
         pose = _numbers(loc, path + ("pose",), m.get("pose", [0, 0, 0, 0, 0, 0]), 6)
         scale = _numbers(loc, path + ("scale",), m.get("scale", [1, 1, 1]), 3)
         return WMesh(base_dir / m["file"], pose_from_xyz_rpy("mesh", pose[:3], pose[3:]), scale)
@@ -220,7 +221,7 @@ def _endpoint(loc: _Locator, label: str, value: Any, dof: int, robot: Robot | No
     if isinstance(value, list):
         return _numbers(loc, (label,), value, dof)
     if not isinstance(value, dict):
-        raise loc.fail((label,), f"must be a list of {dof} values or {{joints: […]}}, got {value!r}")
+        raise loc.fail((label,), f"must be a list of {dof} values or {{joints: […]}}, got {short_repr(value)}")
     if "joints" in value:
         _mapping(loc, (label,), value, ("joints",), ("joints",))
         return _numbers(loc, (label, "joints"), value["joints"], dof)
@@ -230,7 +231,7 @@ def _endpoint(loc: _Locator, label: str, value: Any, dof: int, robot: Robot | No
     x = _numbers(loc, (label, "pose"), m["pose"], 6)
     config = m.get("config")
     if config is not None and not isinstance(config, str):
-        raise loc.fail((label, "config"), f"must be a configuration string such as 'S E W', got {config!r}")
+        raise loc.fail((label, "config"), f"must be a configuration string such as 'S E W', got {short_repr(config)}")
     try:
         sols = robot.ik(position_to_pose(x), config, near=near)
     except (Unreachable, InvalidInput) as exc:
