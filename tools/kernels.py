@@ -154,7 +154,7 @@ def main() -> None:
     if not args.force and args.stamp.is_file() and args.stamp.read_text().strip() == key:
         return
     removed = clear_cache()
-    print(f"compiling kernels, once (about two minutes; {removed} stale cache files removed)", flush=True)
+    print(f"compiling kernels, once (about a minute; {removed} stale cache files removed)", flush=True)
     t0 = time.perf_counter()
     args.stamp.unlink(missing_ok=True)
     warm()
