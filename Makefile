@@ -52,7 +52,7 @@ test-all: $(TEST_STAMP) kernels
 	$(BIN)/python -m pytest -q -n $(JOBS) -m ''
 
 docs: $(TEST_STAMP)
-	$(BIN)/mkdocs build --strict --quiet
+	NO_MKDOCS_2_WARNING=1 $(BIN)/mkdocs build --strict --quiet
 
 bench: $(TEST_STAMP) kernels
 	@for f in bench/*.py; do echo "== $$f"; $(BIN)/python $$f || exit 1; done
