@@ -48,7 +48,7 @@ heavy["--help"] = [m for m in HEAVY if m in sys.modules]
 for entry in COMMANDS:
     run([entry.name, "--help"])
     heavy[entry.name + " --help"] = [m for m in HEAVY if m in sys.modules]
-print(json.dumps({"top": top, "heavy": heavy}))
+print(json.dumps({"top": top, "heavy": heavy, "pydantic": "pydantic" in sys.modules}))
 """
 
 
@@ -65,6 +65,15 @@ def test_help_imports_nothing_heavy(child):
     """Neither the top-level help nor any command's own help imports pinocchio, numba, scipy, …"""
     loaded = {what: mods for what, mods in child["heavy"].items() if mods}
     assert not loaded, f"--help imported heavy modules: {loaded}"
+
+
+def test_help_does_not_wait_for_pydantic(child):
+    """Typer validates option values with pydantic (~0.1 s to import); no --help needs it.
+
+    (cli.lazy_group.HelpFlagGroup: a group's own unset --help is False, not None, so typer
+    does not coerce it on the way to the subcommand's help.)
+    """
+    assert child["pydantic"] is False
 
 
 def test_top_level_help_lists_every_command_with_its_line(child):
