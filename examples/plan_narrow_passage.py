@@ -6,9 +6,10 @@ walls along the whole path, not a property of samples.
 
 from pathlib import Path
 
-from motionstack.plan import PlanStatus, Scene, plan
+from motionstack.io import load_scene
+from motionstack.plan import PlanStatus, plan
 
-scene = Scene.from_yaml(Path(__file__).parent / "scenes" / "narrow_passage.yaml")
+scene = load_scene(Path(__file__).parent / "scenes" / "narrow_passage.yaml")
 for planner in ("rrt-connect", "rrt", "grid"):
     options = {"resolution": 150} if planner == "grid" else {}
     res = plan(scene, planner, seed=1, time_limit=10.0, **options)

@@ -6,9 +6,10 @@ from pathlib import Path
 import numpy as np
 
 from motionstack import JointLimits
-from motionstack.plan import Scene, plan
+from motionstack.io import load_scene
+from motionstack.plan import plan
 
-scene = Scene.from_yaml(Path(__file__).parent / "scenes" / "ur5_boxes.yaml")
+scene = load_scene(Path(__file__).parent / "scenes" / "ur5_boxes.yaml")
 res = plan(scene, "rrt-connect", seed=1, time_limit=20.0)
 path = res.unwrap()
 print(f"{res.status.name}: {len(path)} waypoints, C-space length {res.length:.3f} rad, "

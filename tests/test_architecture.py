@@ -24,11 +24,11 @@ MAY_IMPORT: dict[str, set[str]] = {
     "robot": {"spatial", "limits"},
     "cartesian": {"spatial", "timing", "limits"},
     "dynamics": {"robot", "timing", "joint"},
-    "plan": {"robot", "spatial", "dynamics", "io"},   # scene files are read by io's one safe YAML loader
+    "plan": {"robot", "spatial", "dynamics"},
     "mobile": {"timing", "spatial", "dynamics"},
     "optimize": {"robot", "cartesian"},
     "program": {"spatial"},
-    "io": {"spatial", "limits", "timing", "program"},   # readers build program targets, scripted I/O, trajectories
+    "io": {"spatial", "limits", "timing", "program", "plan"},  # readers build program targets, scripted I/O, trajectories, scenes
     "execute": {"spatial", "limits", "timing", "joint", "robot", "cartesian", "dynamics", "plan",
                 "program", "io"},
     "viz": {"io"},

@@ -9,9 +9,9 @@ from cli_wire import fails_before_work, gif_frames, has_inline_plotly, run, stri
 from scipy.interpolate import CubicSpline
 
 from motionstack.dynamics import time_optimal
-from motionstack.io import read_samples
+from motionstack.io import load_scene, read_samples
 from motionstack.limits import JointLimits
-from motionstack.plan import Scene, time_path
+from motionstack.plan import time_path
 from motionstack.robot import load
 
 SCENES = Path(__file__).resolve().parents[2] / "examples" / "scenes"
@@ -89,7 +89,7 @@ def test_plan_out_is_the_timed_path(capsys, tmp_path, ext):
     doc = strict(out)
     W = np.loadtxt(wp, delimiter=",", skiprows=1)
     np.testing.assert_allclose(W, doc["waypoints"], atol=1e-11)
-    ref = time_path(np.array(doc["waypoints"]), robot=Scene.from_yaml(SCENES / "ur5_boxes.yaml").robot)
+    ref = time_path(np.array(doc["waypoints"]), robot=load_scene(SCENES / "ur5_boxes.yaml").robot)
     assert doc["duration"] == pytest.approx(ref.duration, rel=1e-12)
     assert doc["knot_times"] == pytest.approx(ref.knot_times.tolist(), rel=1e-12)
     table = read_samples(path, **({"joint_types": ["revolute"] * 6} if ext == "yaml" else {}))

@@ -18,6 +18,7 @@ from motionstack.execute import (
     run_program,
 )
 from motionstack.limits import JointLimits
+from motionstack.io import load_scene
 from motionstack.plan import CBox, Scene, WBox, make_checker, plan
 from motionstack.program import SimulatedIO
 from motionstack.program import instructions as ins
@@ -43,7 +44,7 @@ def pack_run():
 
 @pytest.fixture(scope="module")
 def ur5_plan():
-    scene = Scene.from_yaml(UR5_SCENE)
+    scene = load_scene(UR5_SCENE)
     return scene, plan(scene, "rrt-connect", seed=1, time_limit=10.0)
 
 
@@ -159,7 +160,7 @@ def test_cspace_scene_forbids_joint_values(pack_run):
 
 def test_scene_for_another_robot_is_refused(tmp_path):
     with pytest.raises(InvalidInput, match="is for ur5 .* the run's robot is puma560"):
-        CollisionWatch(Scene.from_yaml(UR5_SCENE), PUMA)
+        CollisionWatch(load_scene(UR5_SCENE), PUMA)
     nameless = tmp_path / "cell.yaml"
     nameless.write_text("obstacles:\n  - box: {center: [3, 3, 3], size: [0.1, 0.1, 0.1]}\n")
     scene = read_run_scene(nameless, PUMA, robot_name="puma560")

@@ -23,15 +23,14 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from motionstack.batch import read_jobs
-from motionstack.io import load_io_script, load_limits, load_positions, read_samples_ros
-from motionstack.plan import Scene
+from motionstack.io import load_io_script, load_limits, load_positions, load_scene, read_samples_ros
 
 READERS = {
     "positions": lambda p: load_positions(p, joint_types=("revolute",) * 6),
     "io": load_io_script,
     "limits": lambda p: load_limits(p, 6),
     "jobs-yaml": read_jobs,
-    "scene": Scene.from_yaml,
+    "scene": load_scene,
     "ros": read_samples_ros,
 }
 SUFFIX = dict.fromkeys(READERS, ".yaml")
@@ -121,12 +120,11 @@ _CHILD = textwrap.dedent("""
     resource.setrlimit(resource.RLIMIT_AS, (1 << 30, 1 << 30))
     kinds = json.loads(sys.stdin.read())
     from motionstack.errors import MotionError
-    from motionstack.io import load_io_script, load_limits, load_positions, read_samples_ros
+    from motionstack.io import load_io_script, load_limits, load_positions, load_scene, read_samples_ros
     from motionstack.batch import read_jobs
-    from motionstack.plan import Scene
     readers = {"positions": lambda p: load_positions(p, joint_types=("revolute",) * 6),
                "io": load_io_script, "limits": lambda p: load_limits(p, 6), "jobs-yaml": read_jobs,
-               "scene": Scene.from_yaml, "ros": read_samples_ros}
+               "scene": load_scene, "ros": read_samples_ros}
     out = {}
     d = pathlib.Path(tempfile.mkdtemp())
     for kind, text in kinds.items():

@@ -12,14 +12,13 @@ import pytest
 from motionstack.batch import read_jobs
 from motionstack.errors import InvalidInput
 from motionstack.execute.collision_watch import read_run_scene
-from motionstack.io import load_io_script, load_limits, load_positions, read_samples_ros
+from motionstack.io import load_io_script, load_limits, load_positions, load_scene, read_samples_ros
 from motionstack.io.yaml_loader import (
     MAX_DEPTH,
     load_yaml_document,
     load_yaml_events,
     read_yaml_file,
 )
-from motionstack.plan import Scene
 from motionstack.robot import load
 
 READERS = {
@@ -27,7 +26,7 @@ READERS = {
     "io-script": load_io_script,
     "limits": lambda p: load_limits(p, 6),
     "jobs": read_jobs,
-    "scene": Scene.from_yaml,
+    "scene": load_scene,
     "run-scene": lambda p: read_run_scene(p, load("ur5"), robot_name="ur5"),
     "ros-samples": read_samples_ros,
     "yaml-file": lambda p: read_yaml_file(p, "knots file"),

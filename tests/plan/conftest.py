@@ -1,19 +1,17 @@
 """Shared scenes for the planning tests."""
 
-from pathlib import Path
 
-import numpy as np
 import pytest
+from plan_scenes import SCENES
 
+from motionstack.io import load_scene
 from motionstack.plan import CBox, Scene
-
-SCENES = Path(__file__).resolve().parents[2] / "examples" / "scenes"
 
 
 @pytest.fixture(scope="session")
 def narrow() -> Scene:
-    """Issue 13's benchmark (a): a wall with a 0.02-wide gap at y ∈ [0.79, 0.81]."""
-    return Scene.from_yaml(SCENES / "narrow_passage.yaml")
+    """Benchmark (a): a wall with a 0.02-wide gap at y ∈ [0.79, 0.81]."""
+    return load_scene(SCENES / "narrow_passage.yaml")
 
 
 @pytest.fixture(scope="session")
@@ -28,9 +26,3 @@ def hypercube() -> Scene:
     from motionstack.plan.benchmark_scenes import hypercube_scene
 
     return hypercube_scene(seed=7)
-
-
-def dense_clearance(scene: Scene, path: np.ndarray, step: float) -> float:
-    from motionstack.plan import Problem, dense_min_distance
-
-    return dense_min_distance(Problem(scene, seed=0, time_limit=1.0).validity, path, step)

@@ -3,9 +3,10 @@ timing end to end (issue 13)."""
 
 import numpy as np
 import pytest
+from plan_scenes import SCENES
 
-from conftest import SCENES
 from motionstack import JointLimits
+from motionstack.io import load_scene
 from motionstack.plan import PlanStatus, Problem, Scene, WBox, WSphere, plan
 from motionstack.plan.benchmark_scenes import ur5_scene
 from motionstack.plan.obstacles import pose_from_xyz_rpy
@@ -69,7 +70,7 @@ def test_ur5_planned_timed_and_verified(scene):
 
 
 def test_ur5_scene_file_is_the_benchmark_scene(scene):
-    s = Scene.from_yaml(SCENES / "ur5_boxes.yaml")
+    s = load_scene(SCENES / "ur5_boxes.yaml")
     np.testing.assert_allclose(s.start, scene.start)
     np.testing.assert_allclose(s.goal, scene.goal)
     assert len(s.obstacles) == 2 and s.robot.name == "ur5" and s.link_radius == 0.04

@@ -3,9 +3,9 @@
 import json
 
 import numpy as np
+from plan_scenes import SCENES
 from typer.testing import CliRunner
 
-from conftest import SCENES
 from motionstack.cli import app
 
 runner = CliRunner()

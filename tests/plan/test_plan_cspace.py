@@ -2,9 +2,10 @@
 
 import numpy as np
 import pytest
+from plan_scenes import SCENES, dense_clearance
 
-from conftest import SCENES, dense_clearance
 from motionstack.errors import InvalidInput, PlanningFailed
+from motionstack.io import load_scene
 from motionstack.plan import CBall, CBox, CPolygon, PlanStatus, Problem, Scene, Validity, plan
 from motionstack.plan.cspace_checker import CSpaceChecker, box_distances, polygon_distances
 from motionstack.plan.rrt import rrt_connect
@@ -128,7 +129,7 @@ def test_potential_escapes_a_constructed_local_minimum():
 
 
 def test_grid_planner_on_the_001_map():
-    s = Scene.from_yaml(SCENES / "grid_001.yaml")
+    s = load_scene(SCENES / "grid_001.yaml")
     res = plan(s, "grid", resolution=70, time_limit=20.0)
     assert res.status is PlanStatus.EXACT, res.reason
     assert res.stats["midpoints"] >= 2

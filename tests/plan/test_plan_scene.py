@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from motionstack.errors import InvalidInput
+from motionstack.io import load_scene
 from motionstack.plan import CBox, CPolygon, Scene, WBox, WCylinder, WSphere
 
 
@@ -23,7 +24,7 @@ obstacles:
 start: [0.1, 0.5]
 goal: [0.9, 0.5]
 """)
-    s = Scene.from_yaml(p)
+    s = load_scene(p)
     assert s.dof == 2 and not s.is_arm
     assert isinstance(s.obstacles[0], CBox) and isinstance(s.obstacles[2], CPolygon)
     np.testing.assert_allclose(s.obstacles[1].upper, [0.52, 1.0])
@@ -39,7 +40,7 @@ obstacles:
 start: {joints: [0, -1.2, 1.2, 0, 1.57, 0]}
 goal: {pose: [0.3, -0.3, 0.4, 0, 3.14159, 0]}
 """)
-    s = Scene.from_yaml(p)
+    s = load_scene(p)
     assert s.robot.name == "ur5" and s.dof == 6
     assert isinstance(s.obstacles[0], WBox) and isinstance(s.obstacles[1], WSphere) and isinstance(s.obstacles[2], WCylinder)
     np.testing.assert_allclose(s.robot.fk(s.goal)[:3, 3], [0.3, -0.3, 0.4], atol=1e-9)
@@ -67,7 +68,7 @@ goal: {pose: [0.3, -0.3, 0.4, 0, 3.14159, 0]}
 def test_located_errors(tmp_path, text, fragment):
     p = _write(tmp_path, text)
     with pytest.raises(InvalidInput, match=None) as info:
-        Scene.from_yaml(p)
+        load_scene(p)
     assert fragment in str(info.value), str(info.value)
     assert str(p) in str(info.value)
 

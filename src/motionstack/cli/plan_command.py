@@ -188,13 +188,14 @@ def plan_command(
     """
     import numpy as np
 
+    from ..io import load_scene
     from ..plan import PlanStatus, Scene, plan
 
     if seed < 0:
         raise InvalidInput(f"`--seed` must be ≥ 0, got {seed}")
     outputs = motion_outputs(out=out, plot=plot, report=report, animate=animate, animate_frames=animate_frames,
                              more={"--waypoints-out": waypoints_out}, inputs=[scene_file, urdf, limits])
-    scene = _with_robot(Scene.from_yaml(scene_file), robot, urdf, tip, limits)
+    scene = _with_robot(load_scene(scene_file), robot, urdf, tip, limits)
     if scene.is_arm and scene.robot.assumed_limits:
         warn_assumed_limits(scene.robot)
     timed = [o for o, p in (("--out", out), ("--report", report), ("--animate", animate)) if p is not None]

@@ -33,6 +33,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import InvalidInput, ProgramError
+from ..io.scene_file import load_scene, scene_from_data
 from ..io.yaml_loader import read_yaml_file
 from ..plan import Scene, make_checker
 from ..program.instructions import SourceRef
@@ -57,7 +58,7 @@ def _same_robot(a: Robot, b: Robot) -> bool:
 
 def read_run_scene(path: str | os.PathLike[str], robot: Robot, *, robot_name: str | None = None,
                    urdf: str | os.PathLike[str] | None = None, tip: str | None = None) -> Scene:
-    """The scene file ``path`` for a run on ``robot`` (see :meth:`motionstack.plan.Scene.from_yaml`).
+    """The scene file ``path`` for a run on ``robot`` (see :func:`motionstack.io.load_scene`).
 
     A file that names no robot (no ``robot:``, ``urdf:`` or ``space:``) is for the run's
     robot: the built-in ``robot_name`` or the ``urdf`` (and ``tip``) it was loaded from;
@@ -72,9 +73,9 @@ def read_run_scene(path: str | os.PathLike[str], robot: Robot, *, robot_name: st
     p = Path(path)
     data = read_yaml_file(p, "scene file").data
     if not isinstance(data, dict):
-        return Scene.from_yaml(p)  # the file's own error, located
+        return load_scene(p)  # the file's own error, located
     if any(k in data for k in ("robot", "urdf", "space")) and "start" in data and "goal" in data:
-        return Scene.from_yaml(p)
+        return load_scene(p)
     data = dict(data)
     if not any(k in data for k in ("robot", "urdf", "space")):
         if urdf is not None:
@@ -88,7 +89,7 @@ def read_run_scene(path: str | os.PathLike[str], robot: Robot, *, robot_name: st
     home = np.asarray(robot.home, dtype=float).tolist()
     data.setdefault("start", {"joints": home})
     data.setdefault("goal", {"joints": home})
-    return Scene.from_dict(data, origin=str(p), base_dir=p.parent)
+    return scene_from_data(data, origin=str(p), base_dir=p.parent)
 
 
 def _obstacle_text(k: int, ob: Any) -> str:
@@ -110,7 +111,7 @@ class CollisionWatch:
     ----------
     scene : Scene or path-like
         An arm scene for ``robot`` (the same model) or a C-space scene with ``robot.dof``
-        coordinates; a path is read with :meth:`Scene.from_yaml`.
+        coordinates; a path is read with :func:`motionstack.io.load_scene`.
     robot : Robot
         The run's robot.
 
@@ -122,7 +123,7 @@ class CollisionWatch:
 
     def __init__(self, scene: Any, robot: Robot) -> None:
         if isinstance(scene, str | os.PathLike):
-            scene = Scene.from_yaml(scene)
+            scene = load_scene(scene)
         if not isinstance(scene, Scene):
             raise InvalidInput(f"`scene` must be a motionstack.plan.Scene or a scene file, got {type(scene).__name__}")
         if scene.is_arm:

@@ -1,4 +1,4 @@
-"""Readers and writers: program, positions, I/O and limits files in; samples out and back in.
+"""Readers and writers: program, positions, I/O, limits and scene files in; samples out and back in.
 
 Every file motionstack writes is written atomically. Every input file is read by
 :func:`read_text_file` (missing, directory, size and encoding errors in one line) and,
@@ -32,9 +32,12 @@ from .sample_files import (
     write_samples,
 )
 from .sample_table import SampleTable
+from .scene_file import load_scene, scene_from_data
 from .text_file import MAX_TEXT_BYTES, display_path, read_text_file
 
 __all__ = [
+    "load_scene",
+    "scene_from_data",
     "MAX_TEXT_BYTES",
     "CompanionFiles",
     "LimitsFile",

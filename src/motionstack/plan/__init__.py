@@ -1,7 +1,7 @@
 """Obstacle-avoiding planning in configuration space, certified collision-free.
 
 * :class:`Scene` — C-space boxes/balls/polygons, or an arm among workspace solids, from
-  Python or YAML (:meth:`Scene.from_yaml`);
+  Python or YAML (:func:`motionstack.io.load_scene`);
 * collision distances by exact geometry (C-space) or coal through pinocchio (arms);
 * certified edges (:class:`Validity`): a bound on how far any robot point moves, against
   the distance to the obstacles, with bisection — never "the samples were free";

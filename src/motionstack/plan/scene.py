@@ -9,8 +9,8 @@ Two kinds of scene share one type:
   (:class:`WBox`, :class:`WSphere`, :class:`WCylinder`, :class:`WMesh`); its C-space is the
   robot's joint range (or ``bounds``), distances are in metres.
 
-Build one in Python (:meth:`Scene.cspace`, :meth:`Scene.arm`) or from YAML
-(:meth:`Scene.from_yaml`, :meth:`Scene.from_dict`; schema in :mod:`.scene_file`).
+Build one in Python (:meth:`Scene.cspace`, :meth:`Scene.arm`) or read a scene file with
+:func:`motionstack.io.load_scene` (the file format is io's, like every other file's).
 """
 
 from __future__ import annotations
@@ -160,26 +160,6 @@ class Scene:
             bounds = np.column_stack([lim.position_min, lim.position_max])
         return cls(bounds=bounds, obstacles=tuple(obstacles), start=start, goal=goal, robot=robot,
                    urdf=urdf, link_radius=link_radius, margin=margin, name=name or robot.name)
-
-    @classmethod
-    def from_dict(cls, data: Any, *, origin: str = "<scene>", base_dir: str | os.PathLike[str] | None = None) -> Scene:
-        """A scene from the mapping a scene file holds (schema: :mod:`.scene_file`)."""
-        from .scene_file import scene_from_data
-
-        return scene_from_data(data, origin=origin, base_dir=Path(base_dir) if base_dir else Path.cwd())
-
-    @classmethod
-    def from_yaml(cls, path: str | os.PathLike[str]) -> Scene:
-        """A scene from a YAML file; errors name the file, line and field.
-
-        Raises
-        ------
-        InvalidInput
-            The file cannot be read, is not YAML, or a field is missing or invalid.
-        """
-        from .scene_file import read_scene
-
-        return read_scene(path)
 
     # --- properties -------------------------------------------------------------------------
 

@@ -24,7 +24,7 @@ Arm scene (m, rad; obstacles in the world frame)::
     start: {joints: [0, -1.2, 1.2, 0, 1.57, 0]}
     goal: {pose: [0.4, 0.3, 0.4, 0, 3.14159, 0], config: "S E"}   # x, y, z m; ZYZ A, B, C rad
 
-The file is read with :mod:`motionstack.io.yaml_loader` (aliases, duplicate keys and deep nesting are refused).
+The file is read with the one safe YAML loader (:mod:`motionstack.io.yaml_loader`): aliases, duplicate keys and deep nesting are refused.
 """
 
 from __future__ import annotations
@@ -36,15 +36,25 @@ from typing import Any
 import numpy as np
 
 from ..errors import InvalidInput, MotionError, Unreachable
-from ..io.text_file import read_text_file
-from ..io.yaml_loader import YamlDocument, load_yaml_document
+from ..plan import Scene
+from ..plan.obstacles import (
+    CBall,
+    CBox,
+    CPolygon,
+    WBox,
+    WCylinder,
+    WMesh,
+    WSphere,
+    pose_from_xyz_rpy,
+)
+from ..plan.scene import DEFAULT_LINK_RADIUS
 from ..program.quoting import short_repr
 from ..robot import MODEL_NAMES, Robot, load
 from ..spatial import position_to_pose
-from .obstacles import CBall, CBox, CPolygon, WBox, WCylinder, WMesh, WSphere, pose_from_xyz_rpy
-from .scene import DEFAULT_LINK_RADIUS, Scene
+from .text_file import read_text_file
+from .yaml_loader import YamlDocument, load_yaml_document
 
-__all__ = ["read_scene", "scene_from_data"]
+__all__ = ["load_scene", "scene_from_data"]
 
 _TOP = ("name", "space", "robot", "urdf", "tip", "link_radius", "margin", "obstacles", "start", "goal")
 _SHAPES_C = ("box", "sphere", "polygon")
@@ -71,7 +81,7 @@ class _Locator:
         return InvalidInput(f"{where}: `{field}`: {message}" if field else f"{where}: {message}")
 
 
-def read_scene(path: str | os.PathLike[str]) -> Scene:
+def load_scene(path: str | os.PathLike[str]) -> Scene:
     """Read and validate a scene file (see module docstring)."""
     p = Path(os.fspath(path))
     return _from_text(read_text_file(p, "scene file"), origin=str(p), base_dir=p.parent)
