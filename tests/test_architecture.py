@@ -3,7 +3,7 @@
 Every ``import`` and ``from … import`` of every module — at the top or inside a function
 (a lazy import that hides a cycle is still a climb) — is resolved to a motionstack package
 and checked against the table below. The base modules (``errors``, ``validation``,
-``trajectory``) may be imported from anywhere.
+``trajectory``, ``budget``, ``quoting``) may be imported from anywhere.
 """
 
 import ast
@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 
 SRC = Path(__file__).resolve().parents[1] / "src" / "motionstack"
-BASE = {"errors", "validation", "trajectory", "budget"}   # importable from anywhere; import only each other
+BASE = {"errors", "validation", "trajectory", "budget", "quoting"}   # importable from anywhere; import only each other
 FACADE = {"__init__", "__main__", "_console"}     # top-level re-exports, `python -m motionstack`, the console script
 
 # package -> packages it may import directly (ARCHITECTURE.md, "Packages"); closed transitively below
@@ -105,9 +105,13 @@ def test_no_import_climbs(module):
     assert not bad, f"{module.relative_to(SRC)} ({own}) may import only {sorted(allowed)}: " + "; ".join(bad)
 
 
-def test_top_level_exports_match_the_lazy_table():
-    import motionstack
+@pytest.mark.parametrize("facade", ["motionstack", "motionstack.io"])
+def test_lazy_facades_export_what_their_table_names(facade):
+    import importlib
 
-    assert set(motionstack.__all__) - {"__version__"} == set(motionstack._EXPORTS)
-    for name in motionstack._EXPORTS:
-        assert getattr(motionstack, name).__name__ == name
+    module = importlib.import_module(facade)
+    eager = {name for name in module.__all__ if name in vars(module) and name not in module._EXPORTS}
+    assert set(module.__all__) == set(module._EXPORTS) | eager  # eager: bound by the facade itself
+    for name in module._EXPORTS:
+        value = getattr(module, name)
+        assert getattr(value, "__name__", name) == name

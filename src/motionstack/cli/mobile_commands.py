@@ -217,7 +217,7 @@ def _reference(text: str):  # noqa: ANN202
 
     from ..io import display_path, read_text_file
     from ..mobile import references
-    from ..program.quoting import short_repr
+    from ..quoting import short_repr
 
     if text in _CURVES:
         return getattr(references, text)()

@@ -189,7 +189,7 @@ def plan_command(
     import numpy as np
 
     from ..io import load_scene
-    from ..plan import PlanStatus, Scene, plan
+    from ..plan import PlanStatus, plan
 
     if seed < 0:
         raise InvalidInput(f"`--seed` must be ≥ 0, got {seed}")

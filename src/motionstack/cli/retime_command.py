@@ -58,7 +58,7 @@ def _read_waypoints(path: Path) -> tuple[np.ndarray, np.ndarray | None]:
     import numpy as np
 
     from ..io import display_path, read_text_file
-    from ..program.quoting import short_repr
+    from ..quoting import short_repr
 
     text = read_text_file(path, "`--waypoints` file")  # missing, a directory, too large, not UTF-8
     shown = display_path(path, 60)

@@ -5,45 +5,61 @@ Every file motionstack writes is written atomically. Every input file is read by
 for YAML, parsed by one safe loader. Samples (:class:`SampleTable`) are written by
 :func:`write_samples` as CSV, JSON, NPZ, Parquet or ROS ``JointTrajectory`` YAML (by
 extension) and read back by :func:`read_samples` / :func:`load_trajectory`.
+
+The names below load on first use (PEP 562), so that a command that writes one CSV file
+does not import every reader (the scene reader brings the planner, the positions reader
+the program language front ends). This is a start-up-cost measure, not a way around an
+import cycle.
 """
 
-from .array_samples import (
-    read_samples_npz,
-    read_samples_parquet,
-    write_samples_npz,
-    write_samples_parquet,
-)
-from .atomic import atomic_path, atomic_write_bytes, atomic_write_text, remove_stale_staging
+from __future__ import annotations
+
+from importlib import import_module
+from typing import TYPE_CHECKING, Any
+
+# Imported at once: the function has its module's name, which a later import of the
+# module would otherwise bind on the package in the function's place (and it is light).
 from .companion_files import CompanionFiles, companion_files
-from .csv_samples import read_samples_csv, write_samples_csv
-from .io_script_file import load_io_script
-from .json_samples import read_samples_json, write_samples_json
-from .limits_file import LimitsFile, load_limits
-from .output_set import OutputSet
-from .positions_file import load_positions, save_position
-from .program_file import load_program, read_program_file
-from .ros_trajectory import read_samples_ros, write_samples_ros
-from .sample_columns import column_names, column_units
-from .sample_files import (
-    SAMPLE_FORMATS,
-    check_samples_path,
-    load_trajectory,
-    read_samples,
-    write_samples,
-)
-from .sample_table import SampleTable
-from .scene_file import load_scene, scene_from_data
-from .text_file import MAX_TEXT_BYTES, display_path, read_text_file
+
+_EXPORTS = {
+    "read_samples_npz": "array_samples",
+    "read_samples_parquet": "array_samples",
+    "write_samples_npz": "array_samples",
+    "write_samples_parquet": "array_samples",
+    "atomic_path": "atomic",
+    "atomic_write_bytes": "atomic",
+    "atomic_write_text": "atomic",
+    "remove_stale_staging": "atomic",
+    "read_samples_csv": "csv_samples",
+    "write_samples_csv": "csv_samples",
+    "load_io_script": "io_script_file",
+    "read_samples_json": "json_samples",
+    "write_samples_json": "json_samples",
+    "LimitsFile": "limits_file",
+    "load_limits": "limits_file",
+    "OutputSet": "output_set",
+    "load_positions": "positions_file",
+    "save_position": "positions_file",
+    "load_program": "program_file",
+    "read_program_file": "program_file",
+    "read_samples_ros": "ros_trajectory",
+    "write_samples_ros": "ros_trajectory",
+    "column_names": "sample_columns",
+    "column_units": "sample_columns",
+    "SAMPLE_FORMATS": "sample_files",
+    "check_samples_path": "sample_files",
+    "load_trajectory": "sample_files",
+    "read_samples": "sample_files",
+    "write_samples": "sample_files",
+    "SampleTable": "sample_table",
+    "load_scene": "scene_file",
+    "scene_from_data": "scene_file",
+    "MAX_TEXT_BYTES": "text_file",
+    "display_path": "text_file",
+    "read_text_file": "text_file",
+}
 
 __all__ = [
-    "load_scene",
-    "scene_from_data",
-    "MAX_TEXT_BYTES",
-    "CompanionFiles",
-    "LimitsFile",
-    "OutputSet",
-    "SAMPLE_FORMATS",
-    "SampleTable",
     "atomic_path",
     "atomic_write_bytes",
     "atomic_write_text",
@@ -51,12 +67,17 @@ __all__ = [
     "column_names",
     "column_units",
     "companion_files",
+    "CompanionFiles",
     "display_path",
+    "LimitsFile",
     "load_io_script",
     "load_limits",
     "load_positions",
-    "load_trajectory",
     "load_program",
+    "load_scene",
+    "load_trajectory",
+    "MAX_TEXT_BYTES",
+    "OutputSet",
     "read_program_file",
     "read_samples",
     "read_samples_csv",
@@ -66,7 +87,10 @@ __all__ = [
     "read_samples_ros",
     "read_text_file",
     "remove_stale_staging",
+    "SAMPLE_FORMATS",
+    "SampleTable",
     "save_position",
+    "scene_from_data",
     "write_samples",
     "write_samples_csv",
     "write_samples_json",
@@ -74,3 +98,43 @@ __all__ = [
     "write_samples_parquet",
     "write_samples_ros",
 ]
+
+if TYPE_CHECKING:
+    from .array_samples import (
+        read_samples_npz,
+        read_samples_parquet,
+        write_samples_npz,
+        write_samples_parquet,
+    )
+    from .atomic import atomic_path, atomic_write_bytes, atomic_write_text, remove_stale_staging
+    from .csv_samples import read_samples_csv, write_samples_csv
+    from .io_script_file import load_io_script
+    from .json_samples import read_samples_json, write_samples_json
+    from .limits_file import LimitsFile, load_limits
+    from .output_set import OutputSet
+    from .positions_file import load_positions, save_position
+    from .program_file import load_program, read_program_file
+    from .ros_trajectory import read_samples_ros, write_samples_ros
+    from .sample_columns import column_names, column_units
+    from .sample_files import (
+        SAMPLE_FORMATS,
+        check_samples_path,
+        load_trajectory,
+        read_samples,
+        write_samples,
+    )
+    from .sample_table import SampleTable
+    from .scene_file import load_scene, scene_from_data
+    from .text_file import MAX_TEXT_BYTES, display_path, read_text_file
+
+
+def __getattr__(name: str) -> Any:
+    if name in _EXPORTS:
+        value = getattr(import_module(f".{_EXPORTS[name]}", __name__), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module 'motionstack.io' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted([*globals(), *_EXPORTS])

@@ -22,7 +22,7 @@ import numpy as np
 
 from ..budget import DEFAULT_MAX_SAMPLES, check_sample_budget
 from ..errors import InvalidInput
-from ..program.quoting import short_repr
+from ..quoting import short_repr
 from .atomic import atomic_path
 from .sample_columns import column_units, parse_columns
 from .sample_table import SampleTable

@@ -35,7 +35,7 @@ import numpy as np
 
 from ..budget import DEFAULT_MAX_SAMPLES, check_sample_budget
 from ..errors import InvalidInput
-from ..program.quoting import short_repr
+from ..quoting import short_repr
 from .atomic import atomic_path
 from .json_samples import MAX_SAMPLE_TEXT_BYTES
 from .sample_table import SampleTable

@@ -28,7 +28,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import InvalidInput
-from ..program.quoting import short_repr
+from ..quoting import short_repr
 
 __all__ = ["ANGLE_UNITS", "LENGTH_UNITS", "ColumnLayout", "column_names", "column_units", "parse_columns"]
 

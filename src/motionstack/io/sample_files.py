@@ -23,7 +23,7 @@ from pathlib import Path
 
 from ..budget import DEFAULT_MAX_SAMPLES
 from ..errors import InvalidInput
-from ..program.quoting import short_repr
+from ..quoting import short_repr
 from ..timing import PiecewisePolynomial
 from .array_samples import (
     read_samples_npz,

@@ -21,7 +21,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..errors import InvalidInput
-from ..program.quoting import short_repr
+from ..quoting import short_repr
 from ..spatial import pose_to_position
 from ..timing import PiecewisePolynomial
 from ..trajectory import Samples

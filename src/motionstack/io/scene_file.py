@@ -48,7 +48,7 @@ from ..plan.obstacles import (
     pose_from_xyz_rpy,
 )
 from ..plan.scene import DEFAULT_LINK_RADIUS
-from ..program.quoting import short_repr
+from ..quoting import short_repr
 from ..robot import MODEL_NAMES, Robot, load
 from ..spatial import position_to_pose
 from .text_file import read_text_file

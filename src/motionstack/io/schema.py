@@ -11,7 +11,7 @@ from typing import Any, TypeVar
 
 from pydantic import BaseModel, ValidationError
 
-from ..program.quoting import short_repr
+from ..quoting import short_repr
 from .yaml_loader import YamlDocument
 
 __all__ = ["validate_document"]

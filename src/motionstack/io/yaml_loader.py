@@ -49,7 +49,7 @@ import yaml
 from yaml.nodes import MappingNode, Node, ScalarNode, SequenceNode
 
 from ..errors import InvalidInput
-from ..program.quoting import short_repr
+from ..quoting import short_repr
 from .text_file import display_path, read_text_file
 
 __all__ = ["MAX_DEPTH", "MAX_NODES", "Quoted", "YamlDocument", "load_yaml_document", "load_yaml_events",

@@ -26,11 +26,11 @@ import numpy as np
 import yaml
 
 from ..errors import InvalidInput
+from ..quoting import short_repr
 from ..spatial import pose_to_position, position_from_mm_deg, position_to_mm_deg, position_to_pose
 from ..spatial.configuration import Configuration
 from ..spatial.pose import as_pose
 from .instructions import JointTarget, PoseTarget
-from .quoting import short_repr
 
 __all__ = [
     "JOINT_TYPES",

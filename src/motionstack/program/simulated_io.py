@@ -24,8 +24,8 @@ from dataclasses import dataclass
 from typing import Any, Literal, cast
 
 from ..errors import InvalidInput, ProgramError
+from ..quoting import short_repr
 from .instructions import SourceRef
-from .quoting import short_repr
 
 __all__ = ["POLL_PERIOD", "IOEvent", "TimedInput", "ReadListInput", "SimulatedIO"]
 
