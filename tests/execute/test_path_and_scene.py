@@ -17,8 +17,8 @@ from motionstack.execute import (
     read_run_scene,
     run_program,
 )
-from motionstack.limits import JointLimits
 from motionstack.io import load_scene
+from motionstack.limits import JointLimits
 from motionstack.plan import CBox, Scene, WBox, make_checker, plan
 from motionstack.program import SimulatedIO
 from motionstack.program import instructions as ins
