@@ -73,7 +73,12 @@ def api_workload() -> None:
     import numpy as np
 
     from motionstack import JointLimits
-    from motionstack.joint import MotionState, OnlineGenerator, point_to_point, point_to_point_durations
+    from motionstack.joint import (
+        MotionState,
+        OnlineGenerator,
+        point_to_point,
+        point_to_point_durations,
+    )
 
     dof = 7
     lim = JointLimits(velocity=[2.0] * dof, acceleration=[8.0] * dof, jerk=[60.0] * dof,
