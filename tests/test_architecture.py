@@ -3,7 +3,7 @@
 Every ``import`` and ``from … import`` of every module — at the top or inside a function
 (a lazy import that hides a cycle is still a climb) — is resolved to a motionstack package
 and checked against the table below. The base modules (``errors``, ``validation``,
-``trajectory``, ``budget``, ``quoting``) may be imported from anywhere.
+``trajectory``, ``budget``, ``quoting``, ``lazy_exports``) may be imported from anywhere.
 """
 
 import ast
@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 
 SRC = Path(__file__).resolve().parents[1] / "src" / "motionstack"
-BASE = {"errors", "validation", "trajectory", "budget", "quoting"}   # importable from anywhere; import only each other
+BASE = {"errors", "validation", "trajectory", "budget", "quoting", "lazy_exports"}   # importable from anywhere; import only each other
 FACADE = {"__init__", "__main__", "_console"}     # top-level re-exports, `python -m motionstack`, the console script
 
 # package -> packages it may import directly (ARCHITECTURE.md, "Packages"); closed transitively below

@@ -8,6 +8,8 @@ batch runs many command lines in one process).
 from __future__ import annotations
 
 import importlib
+from collections.abc import Iterator
+from contextlib import contextmanager
 from difflib import get_close_matches
 from typing import Any
 
@@ -66,19 +68,22 @@ class LazyGroup(HelpFlagGroup):
             return typer.core.TyperCommand(name=item.name, help=item.help, callback=None)
         return load_command(item)
 
-    def format_help(self, ctx: Any, formatter: Any) -> None:
+    @contextmanager
+    def _listed(self) -> Iterator[None]:
+        """While the help is written, unbuilt commands are the registry's stubs."""
         self._listing = True
         try:
-            super().format_help(ctx, formatter)
+            yield
         finally:
             self._listing = False
 
+    def format_help(self, ctx: Any, formatter: Any) -> None:
+        with self._listed():
+            super().format_help(ctx, formatter)
+
     def format_commands(self, ctx: Any, formatter: Any) -> None:
-        self._listing = True
-        try:
+        with self._listed():
             super().format_commands(ctx, formatter)
-        finally:
-            self._listing = False
 
     def resolve_command(self, ctx: Any, args: list[str]) -> Any:
         try:

@@ -14,8 +14,9 @@ import cycle.
 
 from __future__ import annotations
 
-from importlib import import_module
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
+
+from ..lazy_exports import lazy_exports
 
 # Imported at once: the function has its module's name, which a later import of the
 # module would otherwise bind on the package in the function's place (and it is light).
@@ -128,13 +129,4 @@ if TYPE_CHECKING:
     from .text_file import MAX_TEXT_BYTES, display_path, read_text_file
 
 
-def __getattr__(name: str) -> Any:
-    if name in _EXPORTS:
-        value = getattr(import_module(f".{_EXPORTS[name]}", __name__), name)
-        globals()[name] = value
-        return value
-    raise AttributeError(f"module 'motionstack.io' has no attribute {name!r}")
-
-
-def __dir__() -> list[str]:
-    return sorted([*globals(), *_EXPORTS])
+__getattr__, __dir__ = lazy_exports(__name__, globals(), _EXPORTS)
