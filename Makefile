@@ -8,6 +8,10 @@ DEMO_STAMP := $(VENV)/.installed-demo
 TEST_STAMP := $(VENV)/.installed-test
 # pytest workers: one per core (pytest-xdist); `make test JOBS=1` runs in one process.
 JOBS ?= auto
+# The tests run in a random order (pytest-randomly); `make test SEED=N` replays one.
+ifndef SEED
+SEED := $(shell od -An -N4 -tu4 /dev/urandom | tr -d ' ')
+endif
 
 .PHONY: install kernels demo test test-all docs bench lint clean
 
@@ -43,13 +47,13 @@ demo: kernels
 	$(BIN)/python examples/kinematic_scaling.py --out demo-output
 
 # The default set (slow tests excluded, a representative case of each kept), in parallel
-# and in random order (pytest-randomly prints the seed; `-p randomly -p "randomly_seed=N"`
-# replays an order).
+# and in random order.
 test: $(TEST_STAMP) kernels
-	$(BIN)/python -m pytest -q -n $(JOBS)
+	@echo "test order: --randomly-seed=$(SEED) (replay with make test SEED=$(SEED))"
+	$(BIN)/python -m pytest -q -n $(JOBS) -p randomly --randomly-seed=$(SEED)
 
 test-all: $(TEST_STAMP) kernels
-	$(BIN)/python -m pytest -q -n $(JOBS) -m ''
+	$(BIN)/python -m pytest -q -n $(JOBS) -p randomly --randomly-seed=$(SEED) -m ''
 
 docs: $(TEST_STAMP)
 	NO_MKDOCS_2_WARNING=1 $(BIN)/mkdocs build --strict --quiet
