@@ -23,6 +23,7 @@ import io
 import platform
 import sys
 import time
+import warnings
 from importlib.metadata import version
 from pathlib import Path
 
@@ -69,7 +70,8 @@ def _imported_modules(path: Path) -> set[Path]:
 
 
 def api_workload() -> None:
-    """What the command line does not reach: state-to-state, waypoint, online and batch timing."""
+    """What the command line does not reach: state-to-state, waypoint, online and batch timing,
+    position and asymmetric limits, numeric IK called with a robot's own arrays."""
     import numpy as np
 
     from motionstack import JointLimits
@@ -79,6 +81,7 @@ def api_workload() -> None:
         point_to_point,
         point_to_point_durations,
     )
+    from motionstack.robot import load
 
     dof = 7
     lim = JointLimits(velocity=[2.0] * dof, acceleration=[8.0] * dof, jerk=[60.0] * dof,
@@ -96,11 +99,25 @@ def api_workload() -> None:
         V0, A0 = rng.uniform(-1, 1, (n, dof)), rng.uniform(-2, 2, (n, dof))
         point_to_point_durations(Q0, Q1, limits=lim)
         point_to_point_durations(Q0, Q1, limits=lim, v0=V0, a0=A0, v1=-V0, a1=-A0)
+    two = JointLimits(velocity=[2.0, 2.0], acceleration=[5.0, 5.0], jerk=[50.0, 50.0],
+                      position_min=[-1.0, -1.0], position_max=[0.06, 1.0])
+    point_to_point([0.0, 0.0], [0.05, -0.5], limits=two, v0=[0.5, 0.0])  # a touch of a position limit
+    skew = JointLimits(velocity_min=[-0.5, -2.0], velocity_max=[2.0, 2.0], acceleration_min=[-5.0, -5.0],
+                       acceleration_max=[2.0, 5.0], jerk=[50.0, 50.0])
+    point_to_point([1.0, -0.5], [0.0, 0.0], limits=skew)  # asymmetric limits
     for synchronization in ("time", "none"):
         otg = OnlineGenerator(dof, lim, 0.001, synchronization=synchronization)
         state = MotionState(np.zeros(dof))
-        for k in range(120):
-            state = otg.update(state, MotionState(q1 if k < 60 else q0)).state
+        for k in range(120):  # a fixed target, then one moving every cycle
+            t = k * 1e-3
+            target = MotionState(q1) if k < 60 else MotionState(0.3 * np.sin(t) * np.ones(dof),
+                                                                0.3 * np.cos(t) * np.ones(dof),
+                                                                -0.3 * np.sin(t) * np.ones(dof))
+            state = otg.update(state, target).state
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # arm7's assumed limits
+        arm7 = load("arm7")
+    arm7.ik_numeric(arm7.fk(arm7.home + 0.1), arm7.home)  # numeric IK from a robot's own arrays
 
 
 def kernel_sources() -> list[Path]:
@@ -114,11 +131,12 @@ def kernel_sources() -> list[Path]:
 
 
 def cache_key() -> str:
-    """sha256 of the kernel sources' content and the compiler stack's versions."""
+    """sha256 of the kernel sources' content, this workload and the compiler stack's versions."""
     h = hashlib.sha256()
     for name in ("numba", "llvmlite", "numpy"):
         h.update(f"{name}={version(name)}\n".encode())
     h.update(f"python={platform.python_version()} {platform.machine()}\n".encode())
+    h.update(Path(__file__).read_bytes())  # the workload: a new call warms what it reaches
     for path in kernel_sources():
         h.update(str(path.relative_to(SRC)).encode() + b"\0" + path.read_bytes() + b"\0")
     return h.hexdigest()
