@@ -79,7 +79,10 @@ def _walk(command: Any, ctx: Any, path: list[str], level: int, out: list[str]) -
             out.append("|---|---|")
             for sub_name, sub in subs:
                 link = "cli-" + "-".join([*path[1:], sub_name])
-                out.append(f"| [`{sub_name}`](#{link}) | {_cell(sub.get_short_help_str(limit=120))} |")
+                # the help's first line whole (click's short help stops at the first ". ",
+                # which cuts citations such as "[Rocco, pp. 63–82]")
+                summary = (sub.short_help or (sub.help or "").strip().split("\n")[0]).strip()
+                out.append(f"| [`{sub_name}`](#{link}) | {_cell(summary)} |")
             out.append("")
         for sub_name, sub in subs:
             sub_ctx = sub.context_class(sub, info_name=sub_name, parent=ctx)
