@@ -23,7 +23,7 @@ _REPR.maxlong = 40
 
 
 def short_repr(value: object, limit: int = QUOTE_LIMIT) -> str:
-    """``repr(value)`` cut to at most ``limit`` characters (``…`` marks a cut).
+    """``repr(value)`` on one line, cut to at most ``limit`` characters (``…`` marks a cut).
 
     Built with :mod:`reprlib`, so the cost is bounded too: a deeply nested or huge value
     is never expanded in full.
@@ -46,5 +46,5 @@ def short_repr(value: object, limit: int = QUOTE_LIMIT) -> str:
     >>> len(short_repr(["lol"] * 10**6)) <= 80
     True
     """
-    text = _REPR.repr(value)
+    text = " ".join(_REPR.repr(value).split())  # one line: an array's repr spans several
     return text if len(text) <= limit else text[: limit - 1] + "…"

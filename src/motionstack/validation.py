@@ -13,6 +13,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .errors import InvalidInput
+from .quoting import short_repr
 
 __all__ = [
     "FloatArray",
@@ -30,12 +31,6 @@ FloatArray = NDArray[np.float64]
 
 
 _NOT_NUMBERS = (bool, np.bool_, str, bytes)
-
-
-def _shown(value: Any) -> str:
-    """``repr`` of a user value, cut to ~80 characters."""
-    text = repr(value)
-    return text if len(text) <= 80 else text[:77] + "..."
 
 
 def _non_number(value: Any) -> Any:
@@ -68,11 +63,11 @@ def as_float_array(name: str, value: ArrayLike, *, ndim: int | None = None) -> F
     bad_item = _non_number(value)
     if bad_item is not None:
         kind = "a boolean" if isinstance(bad_item, (bool, np.bool_)) else "a string"
-        raise InvalidInput(f"`{name}` must be numeric, got {kind} {_shown(bad_item)} — hint: pass numbers")
+        raise InvalidInput(f"`{name}` must be numeric, got {kind} {short_repr(bad_item)} — hint: pass numbers")
     try:
         arr = np.asarray(value, dtype=np.float64)
     except (TypeError, ValueError, OverflowError) as exc:
-        raise InvalidInput(f"`{name}` must be numeric, got {_shown(value)}") from exc
+        raise InvalidInput(f"`{name}` must be numeric, got {short_repr(value)}") from exc
     if ndim is not None and arr.ndim != ndim:
         raise InvalidInput(
             f"`{name}` must be {ndim}-dimensional, got shape {arr.shape} — hint: "
@@ -142,7 +137,7 @@ def as_times(name: str, value: ArrayLike) -> tuple[FloatArray, bool]:
 def check_choice(name: str, value: str, choices: tuple[str, ...]) -> str:
     """Check that ``value`` is one of ``choices``; the error lists the valid ones."""
     if not isinstance(value, str) or value not in choices:
-        raise InvalidInput(f"unknown `{name}` {_shown(value)}; choose one of: {', '.join(choices)}")
+        raise InvalidInput(f"unknown `{name}` {short_repr(value)}; choose one of: {', '.join(choices)}")
     return value
 
 
