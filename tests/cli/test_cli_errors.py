@@ -84,7 +84,7 @@ main()
 
 
 def test_ctrl_c_during_start_up_is_one_line_and_exit_130():
-    """SIGINT while the command line loads (imports take most of a second): no traceback.
+    """SIGINT while the command line loads: one line, exit code 130, no traceback.
 
     The child signals when it is inside the import of the command line; only then is the
     SIGINT sent (the interpreter's own start-up, before motionstack's first line runs, is
