@@ -55,12 +55,13 @@ def teach(
     """
     from ..io import save_position
     from ..program import JointTarget, PoseTarget
+    from ..robot.kinematics import violations_summary
 
     r = load_robot_options(robot, urdf, tip, limits)
     qv = joint_values("--q", q, r, deg=deg, mm=mm)
     if not r.within_limits(qv):
         raise InvalidInput(
-            "`--q` is outside the joint limits: " + "; ".join(r.limit_violations(qv))
+            "`--q` is outside the joint limits: " + violations_summary(r.limit_violations(qv))
             + " — teach a configuration the robot can reach"
         )
     if joints:

@@ -160,6 +160,16 @@ def limit_violations(q: FloatArray, limits: JointLimits, joint_names: Sequence[s
     return out
 
 
+def violations_summary(violations: Sequence[str], shown: int = 3) -> str:
+    """The first ``shown`` of :func:`limit_violations`'s lines joined, and how many more.
+
+    A message stays one short line however many joints are out of range.
+    """
+    text = "; ".join(violations[:shown])
+    rest = len(violations) - shown
+    return text + (f"; and {rest} more joint{'s' if rest > 1 else ''}" if rest > 0 else "")
+
+
 def sampled_reach(chain: KinematicChain, tool: FloatArray, box: FloatArray, samples: int, seed: int) -> float:
     """Largest base-origin-to-TCP distance (m) over ``samples`` uniform draws in ``box``.
 

@@ -31,7 +31,13 @@ from .dynamics import DynamicsMethods
 from .ik_model import IKModel
 from .inertia import LinkInertia
 from .inverse_kinematics import InverseKinematicsMethods
-from .kinematics import TASK_AXES, KinematicsMethods, axes_indices, limit_violations
+from .kinematics import (
+    TASK_AXES,
+    KinematicsMethods,
+    axes_indices,
+    limit_violations,
+    violations_summary,
+)
 from .pinocchio_model import build_pinocchio_model
 from .units import joint_units
 from .urdf import read_urdf
@@ -173,7 +179,7 @@ class Robot(KinematicsMethods, InverseKinematicsMethods, DynamicsMethods):
         q = as_vector("home", home, size=self.dof)
         bad = limit_violations(q, lim, self.joint_names)
         if bad:
-            raise InvalidInput(f"`home` of {self._name} is outside the joint limits: {'; '.join(bad)}")
+            raise InvalidInput(f"`home` of {self._name} is outside the joint limits: {violations_summary(bad)}")
         return frozen(q)
 
     @staticmethod
