@@ -18,6 +18,7 @@ from .lazy_exports import lazy_exports
 __version__ = "0.1.0"
 
 _EXPORTS = {
+    "AssumedLimitsWarning": "errors",
     "InvalidInput": "errors",
     "LimitViolation": "errors",
     "LimitWarning": "errors",
@@ -32,6 +33,7 @@ _EXPORTS = {
 }
 
 __all__ = [
+    "AssumedLimitsWarning",
     "InvalidInput",
     "JointLimits",
     "LimitViolation",
@@ -48,6 +50,7 @@ __all__ = [
 
 if TYPE_CHECKING:
     from .errors import (
+        AssumedLimitsWarning,
         InvalidInput,
         LimitViolation,
         LimitWarning,

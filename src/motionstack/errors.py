@@ -17,6 +17,7 @@ __all__ = [
     "PlanningFailed",
     "ProgramError",
     "LimitWarning",
+    "AssumedLimitsWarning",
 ]
 
 
@@ -87,3 +88,7 @@ class ProgramError(MotionError, SyntaxError):
 
 class LimitWarning(UserWarning):
     """A limit could only be honoured in part (e.g. jerk of a law with acceleration steps)."""
+
+
+class AssumedLimitsWarning(LimitWarning):
+    """A robot model gives no value for some limits: assumed ones are used (the values are in the message)."""

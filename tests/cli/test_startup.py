@@ -151,13 +151,13 @@ def test_no_arguments_prints_the_help_once(capsys):
 
 def test_the_models_assumed_limits_warning_is_one_short_line(capsys, tmp_path):
     """arm7 has no acceleration/jerk limits: one line naming them and `--limits`; none once they are given."""
-    from motionstack.cli import _MODEL_ASSUMED_LIMITS
+    from motionstack.errors import AssumedLimitsWarning
     from motionstack.robot import load
 
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         load("arm7")
-    assert any(_MODEL_ASSUMED_LIMITS in str(w.message) for w in caught)  # the wording the CLI replaces
+    assert any(issubclass(w.category, AssumedLimitsWarning) for w in caught)  # the warning the CLI replaces
     with pytest.raises(SystemExit) as exc:
         main(["fk", "--robot", "arm7", "--q", "0,0,0,0,0,0,0"])
     err = capsys.readouterr().err

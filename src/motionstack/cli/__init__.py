@@ -17,7 +17,7 @@ from typing import Any, NoReturn, TextIO
 
 import typer
 
-from ..errors import LimitWarning, MotionError
+from ..errors import AssumedLimitsWarning, MotionError
 from .app import app
 from .messages import one_line
 
@@ -34,8 +34,6 @@ def _fail(message: str, code: int = 2) -> NoReturn:
 
 
 _pending_warnings: list[str] = []
-#: The wording of :class:`~motionstack.robot.Robot`'s assumed-limits warning (tests/cli/test_startup.py pins it).
-_MODEL_ASSUMED_LIMITS = "assumed joint limits (not in the model)"
 
 
 def _show_warning(message: Warning | str, category: type[Warning], filename: str, lineno: int,
@@ -45,7 +43,7 @@ def _show_warning(message: Warning | str, category: type[Warning], filename: str
     A robot model's own warning about assumed limits is dropped: the command says it in
     one short line, once per robot, for the robot it runs with (after ``--limits``).
     """
-    if issubclass(category, LimitWarning) and _MODEL_ASSUMED_LIMITS in str(message):
+    if issubclass(category, AssumedLimitsWarning):
         return
     text = f"motionstack: warning: {one_line(str(message))}"
     if text not in _pending_warnings:

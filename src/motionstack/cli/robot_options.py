@@ -39,7 +39,7 @@ from typing import TYPE_CHECKING, Annotated
 
 import typer
 
-from ..errors import InvalidInput, LimitWarning
+from ..errors import AssumedLimitsWarning, InvalidInput, LimitWarning
 from .parsing import DEG, parse_floats
 
 if TYPE_CHECKING:
@@ -117,12 +117,12 @@ def load_robot_options(robot: str | None, urdf: Path | None = None, tip: str | N
     elif robot is None and default is None:
         raise InvalidInput(f"give the robot: `--robot NAME` ({_NAMES}) or `--urdf FILE`")
     with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always", LimitWarning)
+        warnings.simplefilter("always", AssumedLimitsWarning)
         arm = Robot.from_urdf(urdf, tip=tip) if urdf is not None else load(robot if robot is not None else default)
     if limits is not None:
         arm = arm.with_limits(load_limits(limits, arm.dof))
     for w in caught:  # the model's own (long) assumed-limits warning is replaced by the line below
-        if not issubclass(w.category, LimitWarning):
+        if not issubclass(w.category, AssumedLimitsWarning):
             warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
     if arm.assumed_limits:
         warn_assumed_limits(arm)

@@ -18,7 +18,7 @@ import numpy as np
 import pinocchio as pin
 from numpy.typing import ArrayLike
 
-from ..errors import InvalidInput, LimitWarning
+from ..errors import AssumedLimitsWarning, InvalidInput
 from ..limits import JointLimits
 from ..spatial import as_pose
 from ..validation import FloatArray, as_vector, check_choice
@@ -297,7 +297,7 @@ class Robot(KinematicsMethods, InverseKinematicsMethods, DynamicsMethods):
         assume_limits : bool
             Fill in the acceleration and jerk limits a URDF does not carry by the rules
             of :mod:`motionstack.robot.assumed_limits` (effort / worst-case joint inertia;
-            jerk = 10/s × acceleration), with a :class:`~motionstack.LimitWarning` saying
+            jerk = 10/s × acceleration), with a :class:`~motionstack.errors.AssumedLimitsWarning` saying
             what was assumed; recorded in :attr:`assumed_limits`.
 
         Returns
@@ -336,7 +336,7 @@ class Robot(KinematicsMethods, InverseKinematicsMethods, DynamicsMethods):
         if not fields:
             return self
         warnings.warn(f"{self._name}: assumed joint limits (not in the model): " + "; ".join(notes)
-                      + " — give real values with `with_limits` or `--limits FILE`", LimitWarning, stacklevel=3)
+                      + " — give real values with `with_limits` or `--limits FILE`", AssumedLimitsWarning, stacklevel=3)
         return self._replace(limits=limits, assumed_limits=tuple(dict.fromkeys((*self._assumed, *fields))))
 
     def _replace(self, **changes: Any) -> Robot:
