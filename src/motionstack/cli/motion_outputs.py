@@ -36,7 +36,6 @@ from ..budget import check_sample_budget, sample_count
 from ..errors import InvalidInput
 
 if TYPE_CHECKING:
-
     from ..io import OutputSet
     from ..robot import Robot
     from ..trajectory import Samples
