@@ -150,6 +150,6 @@ def test_patterns_catch_what_they_should() -> None:
     for text in good:
         assert not any(p.search(text) for p in FORBIDDEN.values()), text
     assert CITATION.search("[ZhaChen, §3.3.1, eq. 11]").group(1) == "ZhaChen"
-    assert CITATION.search("see [Samples](formats/samples.md)") is None
+    assert CITATION.search("see [JointSamples](formats/samples.md)") is None
     assert CITATION.search("Mapping[Str, int]") is None
     assert CITATION.search(">>> [False, True]") is None

@@ -1,7 +1,7 @@
 """motionstack — robot motion planning: time-optimal, limit-respecting trajectories.
 
 The top level re-exports the shared vocabulary: the error family, :class:`JointLimits`
-and the :class:`Trajectory` / :class:`Samples` types. Algorithms live in subpackages
+and the :class:`Trajectory` / :class:`JointSamples` types. Algorithms live in subpackages
 (``motionstack.timing``, ``motionstack.joint``, ...).
 
 The re-exports load on first use (PEP 562), so that ``import motionstack`` itself costs
@@ -28,7 +28,7 @@ _EXPORTS = {
     "Singularity": "errors",
     "Unreachable": "errors",
     "JointLimits": "limits",
-    "Samples": "trajectory",
+    "JointSamples": "trajectory",
     "Trajectory": "trajectory",
 }
 
@@ -41,7 +41,7 @@ __all__ = [
     "MotionError",
     "PlanningFailed",
     "ProgramError",
-    "Samples",
+    "JointSamples",
     "Singularity",
     "Trajectory",
     "Unreachable",
@@ -61,7 +61,7 @@ if TYPE_CHECKING:
         Unreachable,
     )
     from .limits import JointLimits
-    from .trajectory import Samples, Trajectory
+    from .trajectory import JointSamples, Trajectory
 
 
 __getattr__, __dir__ = lazy_exports(__name__, globals(), _EXPORTS)

@@ -24,7 +24,7 @@ def test_jerk_limited_respects_every_limit_and_bounds_its_gap():
         assert res.duration >= res.lower_bound and res.optimality_gap >= 0.0
         durations.append(res.duration)
         if jmax == 50.0:
-            assert rep.peaks()["jerk"].max() > 0.999      # the jerk limit binds
+            assert rep.peak_fractions()["jerk"].max() > 0.999      # the jerk limit binds
             assert res.optimality_gap < 0.05
         else:
             assert res.optimality_gap < 5e-3

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from dyn_paths import waypoint_spline
 
-from motionstack import InvalidInput, Samples
+from motionstack import InvalidInput, JointSamples
 from motionstack.dynamics import JointPath, path_dynamics
 from motionstack.limits import JointDerivativeConstraint, JointTorqueConstraint, TcpConstraint
 
@@ -82,4 +82,4 @@ def test_trajectory_and_ppoly_paths_agree():
         np.testing.assert_allclose(x, y, rtol=1e-12, atol=1e-12)
     for nu, x in enumerate(a.derivatives(s)):
         np.testing.assert_allclose(x, cs(s, nu), rtol=1e-12, atol=1e-12)
-    assert isinstance(traj.sample([0.1, 0.2]), Samples)
+    assert isinstance(traj.sample([0.1, 0.2]), JointSamples)

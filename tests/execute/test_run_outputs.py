@@ -16,7 +16,7 @@ from motionstack.cli.run_command import _KeptSamples
 from motionstack.execute import ExecutionSettings, RunChunk, run_program
 from motionstack.io.atomic import STAGE_PREFIX
 from motionstack.robot import load
-from motionstack.trajectory import Samples
+from motionstack.trajectory import JointSamples
 
 PROGRAMS = Path(__file__).resolve().parents[2] / "examples" / "programs"
 PACK = PROGRAMS / "pack.pdl"
@@ -89,7 +89,7 @@ def test_plot_of_a_streamed_run_is_drawn_from_evenly_spaced_samples():
     for a in range(0, n, 97):
         b = min(a + 97, n)
         z = np.zeros((b - a, dof))
-        keep(RunChunk(Samples(t[a:b], q[a:b], z, z, z), q[a:b] * 2, None))
+        keep(RunChunk(JointSamples(t[a:b], q[a:b], z, z, z), q[a:b] * 2, None))
     got = np.concatenate(keep.parts["t"])
     assert keep.stride > 1 and 100 <= got.size <= 2 * 100
     np.testing.assert_array_equal(got, t[:: keep.stride])

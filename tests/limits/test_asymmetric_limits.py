@@ -8,7 +8,7 @@ import dataclasses
 import numpy as np
 import pytest
 
-from motionstack import InvalidInput, JointLimits, LimitViolation, Samples
+from motionstack import InvalidInput, JointLimits, LimitViolation, JointSamples
 from motionstack.limits import (
     JointDerivativeConstraint,
     check_samples,
@@ -20,7 +20,7 @@ from motionstack.limits import (
 def _samples(qd, qdd=None):
     qd = np.atleast_2d(np.asarray(qd, dtype=float))
     z = np.zeros_like(qd)
-    return Samples(np.arange(qd.shape[0]) * 0.1, z, qd, z if qdd is None else np.atleast_2d(qdd), z)
+    return JointSamples(np.arange(qd.shape[0]) * 0.1, z, qd, z if qdd is None else np.atleast_2d(qdd), z)
 
 
 # --- validation ---------------------------------------------------------------------------

@@ -5,7 +5,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from motionstack import InvalidInput, JointLimits, LimitViolation, Samples
+from motionstack import InvalidInput, JointLimits, LimitViolation, JointSamples
 from motionstack.limits import (
     CartesianLimits,
     JointDerivativeConstraint,
@@ -56,13 +56,13 @@ def test_first_violation_is_the_earliest_and_joints_count_from_one():
     t = np.array([0.0, 0.1, 0.2])
     qd = np.array([[0.0, 0.0], [0.0, 1.2], [1.9, 0.0]])
     z = np.zeros_like(qd)
-    report = evaluate(joint_constraints(JointLimits(velocity=[1.0, 1.0])), Samples(t, z, qd, z, z))
+    report = evaluate(joint_constraints(JointLimits(velocity=[1.0, 1.0])), JointSamples(t, z, qd, z, z))
     v = report.first_violation()
     assert (v.joint, v.time, v.value, v.limit) == (2, 0.1, 1.2, 1.0)
     assert report.time_scale == pytest.approx(1.9)
     # one violation per constraint: the velocity constraint names its earliest joint
     with pytest.raises(LimitViolation, match=r"^move: joint 2 velocity 1.2 exceeds its limit 1 at t = 0.1 s$"):
-        verify(joint_constraints(JointLimits(velocity=[1.0, 1.0])), Samples(t, z, qd, z, z), what="move")
+        verify(joint_constraints(JointLimits(velocity=[1.0, 1.0])), JointSamples(t, z, qd, z, z), what="move")
 
 
 def test_units_appear_in_messages_when_known():
@@ -70,7 +70,7 @@ def test_units_appear_in_messages_when_known():
     qd = np.array([[0.0, 0.3]])
     z = np.zeros_like(qd)
     cons = joint_constraints(JointLimits(velocity=[1.0, 0.25]), units=("rad", "m"))
-    v = evaluate(cons, Samples(t, z, qd, z, z)).first_violation()
+    v = evaluate(cons, JointSamples(t, z, qd, z, z)).first_violation()
     assert v.describe() == "joint 2 velocity 0.3 m/s exceeds its limit 0.25 m/s at t = 0 s"
 
 
@@ -79,8 +79,8 @@ def test_position_ratio_and_exact_extrema():
     t = np.array([0.0, 1.0])
     q = np.array([[0.0, 1.0], [1.5, 2.0]])
     z = np.zeros_like(q)
-    ev = c.evaluate(Samples(t, q, z, z, z))
-    np.testing.assert_allclose(ev.peak, [1.25, 2.0 / 3.0], rtol=RTOL)  # 1 + 0.5/2 outside; 1 − 1/3 inside
+    ev = c.evaluate(JointSamples(t, q, z, z, z))
+    np.testing.assert_allclose(ev.peak_fraction, [1.25, 2.0 / 3.0], rtol=RTOL)  # 1 + 0.5/2 outside; 1 − 1/3 inside
     assert ev.time_scale == np.inf                                 # a stretch cannot move the path
     v = c.violation_of_extrema(np.array([-1.2, 0.5]), np.array([0.5, 2.0]), np.array([0.3, 0.0]), np.array([0.0, 0.0]))
     assert v.describe() == "joint 1 position -1.2 is below its minimum -1 at t = 0.3 s"
@@ -129,7 +129,7 @@ def test_torque_constraint_uses_the_dynamic_model():
     qdd = np.array([[10.0], [-10.0]])
     z = np.zeros_like(qdd)
     c = JointTorqueConstraint(PointMass(), [30.0])
-    ev = c.evaluate(Samples(t, z, z, qdd, z))
+    ev = c.evaluate(JointSamples(t, z, z, qdd, z))
     np.testing.assert_allclose(ev.values[:, 0], [39.62, -0.38])
     # 19.62 + 20/k² = 30 → k² = 20/10.38
     assert ev.time_scale == pytest.approx(np.sqrt(20.0 / 10.38), rel=1e-12)
@@ -156,7 +156,7 @@ def test_user_constraint():
     t = np.array([0.0, 1.0])
     q = np.array([[0.8], [0.2]])
     z = np.zeros_like(q)
-    v = c.evaluate(Samples(t, q, z, z, z)).violation()
+    v = c.evaluate(JointSamples(t, q, z, z, z)).violation()
     assert v.describe() == "tool height 0.8 m exceeds its limit 0.5 m at t = 1 s"
     with pytest.raises(InvalidInput, match="must be callable"):
         UserConstraint("x", 3.0, 1.0)
@@ -164,7 +164,7 @@ def test_user_constraint():
         UserConstraint("x", lambda s: s.q, 1.0, order=0)
     bad = UserConstraint("x", lambda s: np.full((1, 1), np.nan), 1.0)
     with pytest.raises(InvalidInput, match="returned NaN"):
-        bad.evaluate(Samples(np.zeros(1), np.zeros((1, 1)), np.zeros((1, 1)), np.zeros((1, 1)), np.zeros((1, 1))))
+        bad.evaluate(JointSamples(np.zeros(1), np.zeros((1, 1)), np.zeros((1, 1)), np.zeros((1, 1)), np.zeros((1, 1))))
 
 
 def test_bad_constraint_input():

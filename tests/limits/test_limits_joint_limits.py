@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from motionstack import InvalidInput, JointLimits, LimitViolation, MotionError, Samples
+from motionstack import InvalidInput, JointLimits, LimitViolation, MotionError, JointSamples
 from motionstack.limits import check_samples, find_violations
 
 
@@ -52,7 +52,7 @@ def test_broadcast_and_scaled():
 def _samples(qd):
     qd = np.asarray(qd, dtype=float)
     z = np.zeros_like(qd)
-    return Samples(np.arange(qd.shape[0]) * 0.1, z, qd, z, z)
+    return JointSamples(np.arange(qd.shape[0]) * 0.1, z, qd, z, z)
 
 
 def test_check_samples_names_joint_time_and_value():
@@ -68,6 +68,6 @@ def test_check_samples_names_joint_time_and_value():
 def test_position_limits_checked():
     lim = JointLimits(position_min=[-1.0], position_max=[1.0])
     z = np.zeros((2, 1))
-    s = Samples(np.array([0.0, 1.0]), np.array([[0.0], [1.2]]), z, z, z)
+    s = JointSamples(np.array([0.0, 1.0]), np.array([[0.0], [1.2]]), z, z, z)
     (v,) = find_violations(s, lim)
     assert v.quantity == "position" and v.value == pytest.approx(1.2)

@@ -12,7 +12,7 @@ from viz_inputs import LIMITS, move_samples, run_result
 from motionstack import InvalidInput
 from motionstack.cartesian import Arc, CartesianLimits, ConstantOrientation, plan_pose_trajectory
 from motionstack.joint import interpolate
-from motionstack.trajectory import Samples
+from motionstack.trajectory import JointSamples
 from motionstack.viz.cartesian_figure import cartesian_move_figure, plot_cartesian_move
 from motionstack.viz.display_units import joint_display
 from motionstack.viz.event_marks import event_marks
@@ -153,7 +153,7 @@ def _arc():
 def test_cartesian_figure_equal_aspect_markers_and_tcp_against_limit(tmp_path):
     ps, lim = _arc()
     s = move_samples()
-    joints = Samples(ps.t, *(np.interp(ps.t, s.t * ps.t[-1] / s.t[-1], s.q[:, j])[:, None] * np.ones((1, 2))
+    joints = JointSamples(ps.t, *(np.interp(ps.t, s.t * ps.t[-1] / s.t[-1], s.q[:, j])[:, None] * np.ones((1, 2))
                              for j in (0, 0, 0, 0)))
     fig = cartesian_move_figure(ps.position, ps.rotation, joints, via=[[0.6, 0.1, 0.3]], times=ps.t,
                                 tcp_limits=lim, joint_limits=LIMITS, units="deg")

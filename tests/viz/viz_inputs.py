@@ -11,29 +11,29 @@ import numpy as np
 from motionstack.execute import Event
 from motionstack.joint import point_to_point
 from motionstack.limits import JointLimits
-from motionstack.trajectory import Samples
+from motionstack.trajectory import JointSamples
 
 LIMITS = JointLimits(position_min=[-2.0, -0.3], position_max=[2.0, 0.4], velocity=[1.0, 0.2],
                      acceleration=[2.0, 1.0], jerk=[10.0, 8.0], torque=[50.0, 80.0])
 
 
 @cache
-def move_samples() -> Samples:
+def move_samples() -> JointSamples:
     """Joint 1 rad 0 → 1 (reaches its velocity limit), joint 2 (prismatic, m) 0 → 0.1; only q̇ ≥ 0."""
     traj = point_to_point([0.0, 0.0], [1.0, 0.1], limits=LIMITS, law="double_s")
     return traj.sample(np.linspace(0.0, traj.duration, 400))
 
 
-def _concat(a: Samples, b: Samples, dt: float) -> Samples:
+def _concat(a: JointSamples, b: JointSamples, dt: float) -> JointSamples:
     t = np.concatenate([a.t, b.t + a.t[-1] + dt])
-    return Samples(t, *(np.vstack([getattr(a, n), getattr(b, n)]) for n in ("q", "qd", "qdd", "qddd")))
+    return JointSamples(t, *(np.vstack([getattr(a, n), getattr(b, n)]) for n in ("q", "qd", "qdd", "qddd")))
 
 
 @cache
 def run_result() -> SimpleNamespace:
     """A RunResult-like object: the move out and back (two cycles), a fly-by, torques, errors."""
     m = move_samples()
-    back = Samples(m.t, m.q[::-1], -m.qd[::-1], m.qdd[::-1], -m.qddd[::-1])
+    back = JointSamples(m.t, m.q[::-1], -m.qd[::-1], m.qdd[::-1], -m.qddd[::-1])
     s = _concat(m, back, 1e-3)
     T1 = float(m.t[-1])
     T = float(s.t[-1])

@@ -21,7 +21,7 @@ from numpy.typing import ArrayLike
 from ..errors import InvalidInput, LimitViolation
 from ..limits import CartesianLimits, JointLimits, evaluate, tcp_constraints
 from ..timing.multi_axis import motion_spec, synchronize
-from ..trajectory import Samples, Trajectory
+from ..trajectory import JointSamples, Trajectory
 from ..validation import as_positive_scalar, as_scalar, as_times
 from .orientation import OrientationInterpolator
 from .paths import Path
@@ -229,11 +229,11 @@ class _OrientationFollowsPath:
         """The underlying one-axis timing (its ``trajectory`` when it is a point-to-point result)."""
         return getattr(self.inner, "trajectory", self.inner)
 
-    def sample(self, t: ArrayLike) -> Samples:
+    def sample(self, t: ArrayLike) -> JointSamples:
         """``(s, Θ·u)`` states at ``t``, shape (N, 2)."""
         s = self.inner.sample(t)
         f = np.array([1.0, self.ratio])
-        return Samples(s.t, s.q[:, :1] * f, s.qd[:, :1] * f, s.qdd[:, :1] * f, s.qddd[:, :1] * f)
+        return JointSamples(s.t, s.q[:, :1] * f, s.qd[:, :1] * f, s.qdd[:, :1] * f, s.qddd[:, :1] * f)
 
 
 class _PathFollowsOrientation:
@@ -249,11 +249,11 @@ class _PathFollowsOrientation:
         """The underlying one-axis timing."""
         return getattr(self.inner, "trajectory", self.inner)
 
-    def sample(self, t: ArrayLike) -> Samples:
+    def sample(self, t: ArrayLike) -> JointSamples:
         """``(0, Θ·u)`` states at ``t``, shape (N, 2)."""
         s = self.inner.sample(t)
         z = np.zeros_like(s.q)
-        return Samples(s.t, np.hstack([z, s.q]), np.hstack([z, s.qd]), np.hstack([z, s.qdd]), np.hstack([z, s.qddd]))
+        return JointSamples(s.t, np.hstack([z, s.q]), np.hstack([z, s.qd]), np.hstack([z, s.qdd]), np.hstack([z, s.qddd]))
 
 
 def _required_stretch(traj: TimedPosePath, limits: CartesianLimits) -> float:

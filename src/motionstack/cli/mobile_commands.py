@@ -28,7 +28,7 @@ if TYPE_CHECKING:
     import numpy as np
 
     from ..mobile import Perturbation
-    from ..trajectory import Samples
+    from ..trajectory import JointSamples
 
 # numpy and the motion modules (mobile, io, program) are imported inside the functions that use
 # them: start-up cost (`motionstack CMD --help` does not wait for them).
@@ -92,21 +92,21 @@ def accessibility_command(
     Console().print(table)
 
 
-def _pose_samples(t: np.ndarray, x: np.ndarray, y: np.ndarray, theta: np.ndarray) -> Samples:
+def _pose_samples(t: np.ndarray, x: np.ndarray, y: np.ndarray, theta: np.ndarray) -> JointSamples:
     """x, y (m), θ (rad) against t as joint-like samples, derivatives by finite differences."""
     import numpy as np
 
-    from ..trajectory import Samples
+    from ..trajectory import JointSamples
 
     q = np.column_stack([x, y, theta])
     keep = np.concatenate([[True], np.diff(t) > 0])         # the end sample may repeat the last time
     t, q = t[keep], q[keep]
     qd = np.gradient(q, t, axis=0)
     qdd = np.gradient(qd, t, axis=0)
-    return Samples(t=t, q=q, qd=qd, qdd=qdd, qddd=np.gradient(qdd, t, axis=0))
+    return JointSamples(t=t, q=q, qd=qd, qdd=qdd, qddd=np.gradient(qdd, t, axis=0))
 
 
-def _report(path, samples: Samples, title: str, deg: bool, summary: dict) -> None:  # noqa: ANN001
+def _report(path, samples: JointSamples, title: str, deg: bool, summary: dict) -> None:  # noqa: ANN001
     write_motion_report(path, samples, title=title, units=["m", "m", "deg" if deg else "rad"],
                         joint_labels=["x", "y", "θ"], summary=summary)
 

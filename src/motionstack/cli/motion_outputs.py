@@ -38,7 +38,7 @@ from ..errors import InvalidInput
 if TYPE_CHECKING:
     from ..io import OutputSet
     from ..robot import Robot
-    from ..trajectory import Samples
+    from ..trajectory import JointSamples
 
 # numpy, `motionstack.io` and `motionstack.viz` (matplotlib, plotly) are imported inside the
 # functions that use them: start-up cost (a command's --help does not wait for them).
@@ -126,7 +126,7 @@ def motion_outputs(*, out: str | None = None, plot: str | None = None, report: s
     return OutputSet(roles, inputs=[p for p in inputs if p is not None])
 
 
-def sample_every(trajectory: Any, period: float = 1e-3, *, what: str = "the motion") -> Samples:
+def sample_every(trajectory: Any, period: float = 1e-3, *, what: str = "the motion") -> JointSamples:
     """``trajectory`` sampled every ``period`` s from 0, and at its end (the last step may be shorter).
 
     Raises
@@ -152,7 +152,7 @@ def joint_units(joint_types: Sequence[str], *, deg: bool = False, mm: bool = Fal
     return [("deg" if deg else "rad") if k == "revolute" else ("mm" if mm else "m") for k in joint_types]
 
 
-def write_table(path: os.PathLike[str] | str, samples: Samples, *, joint_types: Sequence[str] | None = None,
+def write_table(path: os.PathLike[str] | str, samples: JointSamples, *, joint_types: Sequence[str] | None = None,
                 joint_names: Sequence[str] | None = None, deg: bool = False, mm: bool = False,
                 tcp: Any = None, torque: Any = None) -> None:
     """Write ``samples`` (SI) through :func:`motionstack.io.write_samples`, units by ``--deg``/``--mm``."""
@@ -162,7 +162,7 @@ def write_table(path: os.PathLike[str] | str, samples: Samples, *, joint_types: 
     write_samples(path, table, angle_unit="deg" if deg else "rad", length_unit="mm" if mm else "m")
 
 
-def write_motion_report(path: os.PathLike[str] | str, samples: Samples, *, title: str, robot: Robot | None = None,
+def write_motion_report(path: os.PathLike[str] | str, samples: JointSamples, *, title: str, robot: Robot | None = None,
                         limits: Any = None, joint_types: Sequence[str] | None = None,
                         units: Sequence[str] | str | None = None, joint_labels: Sequence[str] | None = None,
                         peaks: Mapping[str, float | None] | None = None, warnings: Sequence[str] = (),
@@ -182,7 +182,7 @@ def write_motion_report(path: os.PathLike[str] | str, samples: Samples, *, title
                  boxes=obstacles[0], spheres=obstacles[1], summary=summary, max_frames=max_frames)
 
 
-def write_animation(path: os.PathLike[str] | str, samples: Samples, robot: Robot, *, title: str,
+def write_animation(path: os.PathLike[str] | str, samples: JointSamples, robot: Robot, *, title: str,
                     max_frames: int = 120, obstacles: tuple[Any, Any] = (None, None)) -> int:
     """The stick-model animation of ``samples`` on ``robot`` (:func:`motionstack.viz.animate`); the frame count."""
     from ..viz import animate

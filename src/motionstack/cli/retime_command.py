@@ -163,7 +163,7 @@ def retime_command(
     res = time_optimal(path, limits, dynamics, grid=grid)
     smp = sample_every(res.trajectory, what="the retimed path")
     t = smp.t
-    peaks = {e.constraint.quantity: [float(x) for x in e.peak] for e in res.report.evaluations}
+    peaks = {e.constraint.quantity: [float(x) for x in e.peak_fraction] for e in res.report.evaluations}
     segs = _segments(res)
     torque = robot.inverse_dynamics(smp.q, smp.qd, smp.qdd) if dynamics is not None else None
     title = f"{robot.name}: {q.shape[0]} waypoints retimed to {res.duration:.4g} s"
@@ -178,7 +178,7 @@ def retime_command(
             save_retime_figure(outputs.path("--plot"), res.s, res.sd, speed_limit_curves(res, limits, dynamics),
                                t=t, torque_ratio=ratio, title=f"{robot.name}: {res.duration:.4g} s")
         if report is not None:
-            worst = {e.constraint.quantity: max(e.peak) for e in res.report.evaluations}
+            worst = {e.constraint.quantity: max(e.peak_fraction) for e in res.report.evaluations}
             write_motion_report(outputs.path("--report"), smp, title=title, robot=robot, limits=limits,
                                 peaks=worst, torque=torque, max_frames=animate_frames,
                                 summary={"grid intervals": grid, "repairs": res.repairs,

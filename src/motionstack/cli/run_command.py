@@ -117,11 +117,11 @@ class _KeptSamples:
         import numpy as np
 
         from ..execute import ControllerResult
-        from ..trajectory import Samples
+        from ..trajectory import JointSamples
 
         a = {name: np.concatenate(p) for name, p in self.parts.items()}
         controller = ControllerResult(a["cq"], a["ctau"], a["cerr"]) if "cq" in a else None
-        return replace(result, samples=Samples(a["t"], a["q"], a["qd"], a["qdd"], a["qddd"]),
+        return replace(result, samples=JointSamples(a["t"], a["q"], a["qd"], a["qdd"], a["qddd"]),
                        torque=a.get("torque"), controller=controller)
 
 

@@ -13,7 +13,7 @@ from numpy.typing import ArrayLike
 from scipy.interpolate import PPoly
 
 from ..errors import InvalidInput, LimitViolation
-from ..trajectory import Samples
+from ..trajectory import JointSamples
 from ..validation import FloatArray, as_float_array
 from .path import JointPath, _derivative_coefficients, piecewise_derivatives
 
@@ -140,14 +140,14 @@ class RetimedTrajectory:
         s, sd, sdd, sddd = piecewise_derivatives(self._coeffs, self._breaks, t)
         return np.clip(s, self.path.s_start, self.path.s_end), sd, sdd, sddd
 
-    def sample(self, t: ArrayLike) -> Samples:
+    def sample(self, t: ArrayLike) -> JointSamples:
         """States at ``t`` (s, scalar or 1-D), arrays of shape (N, dof); clamped to the ends."""
         tt = np.clip(np.atleast_1d(as_float_array("t", t)).ravel(), 0.0, self.duration)
         s, sd, sdd, sddd = piecewise_derivatives(self._coeffs, self._breaks, tt)
         s = np.clip(s, self.path.s_start, self.path.s_end)
         q, dq, ddq, dddq = self.path.derivatives(s)
         v, a, j = sd[:, None], sdd[:, None], sddd[:, None]
-        return Samples(tt, q, dq * v, dq * a + ddq * v * v, dq * j + 3.0 * ddq * v * a + dddq * v ** 3)
+        return JointSamples(tt, q, dq * v, dq * a + ddq * v * v, dq * j + 3.0 * ddq * v * a + dddq * v ** 3)
 
 
 def identity_timing(path: JointPath) -> RetimedTrajectory:

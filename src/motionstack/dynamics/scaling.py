@@ -37,7 +37,7 @@ from ..limits import (
     joint_constraints,
     uniform_torque_scale,
 )
-from ..trajectory import Samples, Trajectory
+from ..trajectory import JointSamples, Trajectory
 from ..validation import FloatArray, as_float_array, as_positive_vector, as_scalar
 from .optimal_timing import TimeOptimalResult, time_optimal
 from .path import JointPath
@@ -63,12 +63,12 @@ class StretchedTrajectory:
     def dof(self) -> int:
         return int(self.original.dof)
 
-    def sample(self, t: ArrayLike) -> Samples:
+    def sample(self, t: ArrayLike) -> JointSamples:
         """States at ``t`` (s): the original's at ``t/k``, derivatives divided by ``k, k², k³``."""
         t = np.atleast_1d(as_float_array("t", t)).ravel()
         k = self.k
         s = self.original.sample(t / k)
-        return Samples(t, s.q, s.qd / k, s.qdd / k ** 2, s.qddd / k ** 3)
+        return JointSamples(t, s.q, s.qd / k, s.qdd / k ** 2, s.qddd / k ** 3)
 
 
 @dataclass(frozen=True, slots=True, eq=False)

@@ -48,7 +48,7 @@ class StackedForms:
     def label(self, column: int) -> str:
         """``'joint 2 acceleration'`` or ``'TCP speed'``."""
         con = self.constraint_of(column)
-        joint = con._joint_number(int(self.component[column]))  # noqa: SLF001 - the layer's own numbering
+        joint = con.joint_number(int(self.component[column]))  # noqa: SLF001 - the layer's own numbering
         return con.quantity if joint is None else f"joint {joint} {con.quantity}"
 
     def rows(self, delta: FloatArray, factor: FloatArray | None = None

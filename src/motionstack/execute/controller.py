@@ -33,7 +33,7 @@ import pinocchio as pin
 
 from ..errors import InvalidInput, LimitViolation
 from ..robot import Robot
-from ..trajectory import Samples
+from ..trajectory import JointSamples
 from ..validation import FloatArray, as_positive_scalar, check_choice
 
 __all__ = ["AxisSimulator", "CONTROL_LAWS", "ControlLaw", "ControllerDiverged", "ControllerGains", "ControllerResult", "simulate_axes"]
@@ -136,14 +136,14 @@ class ControllerResult:
         return f"ControllerResult({self.q.shape[0]} steps, dof={self.q.shape[1]}, max tracking error={worst:.3g})"
 
 
-def simulate_axes(robot: Robot, desired: Samples, gains: ControllerGains | None = None) -> ControllerResult:
+def simulate_axes(robot: Robot, desired: JointSamples, gains: ControllerGains | None = None) -> ControllerResult:
     """Track ``desired`` (uniform period) with the robot's rigid-body dynamics.
 
     Parameters
     ----------
     robot : Robot
         Needs a dynamic model (``robot.has_dynamics``).
-    desired : Samples
+    desired : JointSamples
         Desired joint motion at a uniform period (the controller period; the last step
         may be shorter, ending the motion exactly), SI units.
     gains : ControllerGains, optional
@@ -249,7 +249,7 @@ class AxisSimulator:
             raise InvalidInput("`desired` must be sampled at a uniform, positive period (the last step may be shorter)")
         self._short = bool(abs(steps[-1] - dt) > 1e-9 + 1e-6 * dt)
 
-    def track(self, desired: Samples) -> ControllerResult:
+    def track(self, desired: JointSamples) -> ControllerResult:
         """Simulate the next chunk ``desired`` of the motion (times after the previous chunk's).
 
         Only the motion's very last step may be shorter than the period. Raises :class:`ControllerDiverged` at the first sample off the trajectory.
@@ -274,7 +274,7 @@ class AxisSimulator:
         self._t_last = float(desired.t[-1])
         return ControllerResult(q_out, tau_out, desired.q - q_out)
 
-    def _pid(self, desired: Samples, q_out: FloatArray, tau_out: FloatArray) -> None:
+    def _pid(self, desired: JointSamples, q_out: FloatArray, tau_out: FloatArray) -> None:
         """Inertia-scaled PID with gravity compensation and acceleration feed-forward."""
         model, data, dt, kp, kd, ki = self.model, self.data, self.dt, self.kp, self.kd, self.ki
         bound = self.gains.error_bound
@@ -317,7 +317,7 @@ class AxisSimulator:
                 lo = k + 1
         _check(qd_des, q_out, desired.t, lo, n, bound)
 
-    def _computed_torque(self, desired: Samples, q_out: FloatArray, tau_out: FloatArray) -> None:
+    def _computed_torque(self, desired: JointSamples, q_out: FloatArray, tau_out: FloatArray) -> None:
         """Inverse-dynamics control: ``τ = RNEA(q, v, q̈_d + Kp·e + Kd·ė)``."""
         model, data, dt, kp, kd = self.model, self.data, self.dt, self.kp, self.kd
         bound = self.gains.error_bound

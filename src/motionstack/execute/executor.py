@@ -34,7 +34,7 @@ from ..limits import JointLimits, evaluate, joint_constraints
 from ..program import SimulatedIO
 from ..program import instructions as ins
 from ..robot import Robot
-from ..trajectory import Samples
+from ..trajectory import JointSamples
 from ..validation import FloatArray
 from .cartesian_motion import plan_pose, pose_ramps
 from .collision_watch import CollisionWatch
@@ -332,7 +332,7 @@ class _Executor:
         """``q`` if it lies within the joint range, else a located error (joint from 1)."""
         z = np.zeros((1, q.shape[0]))
         report = evaluate(joint_constraints(self.base_limits, quantities=("position",), units=joint_units(self.robot)),
-                          Samples(np.zeros(1), q[None, :], z, z, z))
+                          JointSamples(np.zeros(1), q[None, :], z, z, z))
         v = report.first_violation()
         if v is not None:
             raise program_error(f"the destination lies outside the joint range: {replace(v, time=None).describe()}", source)

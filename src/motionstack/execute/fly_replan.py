@@ -28,7 +28,7 @@ from numpy.typing import ArrayLike
 from ..errors import MotionError
 from ..joint import point_to_point
 from ..limits import Constraint, JointLimits, evaluate, find_violations
-from ..trajectory import Samples, Trajectory
+from ..trajectory import JointSamples, Trajectory
 from ..validation import FloatArray, as_times
 from .timeline import Segment
 
@@ -70,11 +70,11 @@ class TruncatedTrajectory:
         """Number of joints."""
         return self.base.dof
 
-    def sample(self, t: ArrayLike) -> Samples:
+    def sample(self, t: ArrayLike) -> JointSamples:
         """Samples of the base motion at ``t`` clamped to ``[0, duration]`` (s)."""
         times, _ = as_times("t", t)
         s = self.base.sample(np.clip(times, 0.0, self._duration))
-        return Samples(times, s.q, s.qd, s.qdd, s.qddd)
+        return JointSamples(times, s.q, s.qd, s.qdd, s.qddd)
 
     def __repr__(self) -> str:
         return f"TruncatedTrajectory({self.base!r}, duration={self._duration:.6g} s)"

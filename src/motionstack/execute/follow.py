@@ -27,7 +27,7 @@ from ..limits import JointDerivativeConstraint, joint_constraints
 from ..robot import IKStatus, Robot
 from ..spatial import Configuration, pose_distance, pose_to_position
 from ..timing.extrema import extrema
-from ..trajectory import Samples
+from ..trajectory import JointSamples
 from ..validation import FloatArray, as_positive_scalar, check_choice
 from .micro_interpolation import JointSpline, micro_interpolate
 
@@ -52,7 +52,7 @@ class FollowResult:
         Generator-rate times (s) and inverted joint points (rad).
     trajectory : JointSpline
         The micro-interpolating spline (a Trajectory).
-    samples : Samples
+    samples : JointSamples
         Controller-rate joint samples.
     time_scale : float
         Uniform slow-down applied to the pose timing to respect the joint limits (1 = none).
@@ -71,7 +71,7 @@ class FollowResult:
     t_generator: FloatArray
     q_generator: FloatArray
     trajectory: JointSpline
-    samples: Samples
+    samples: JointSamples
     time_scale: float
     max_path_deviation: float
     max_orientation_deviation: float

@@ -19,7 +19,7 @@ from scipy.interpolate import CubicSpline
 
 from ..errors import InvalidInput
 from ..timing import PiecewisePolynomial
-from ..trajectory import Samples
+from ..trajectory import JointSamples
 from ..validation import FloatArray, as_float_array, as_positive_scalar
 
 __all__ = ["JointSpline", "MicroInterpolation", "micro_interpolate"]
@@ -84,14 +84,14 @@ class MicroInterpolation:
     ----------
     trajectory : JointSpline
         The spline through the generator points.
-    samples : Samples
+    samples : JointSamples
         Its states every ``period`` seconds, end included.
     period : float
         Controller period, s.
     """
 
     trajectory: JointSpline
-    samples: Samples
+    samples: JointSamples
     period: float
 
     def __repr__(self) -> str:

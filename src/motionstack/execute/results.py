@@ -7,7 +7,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
-from ..trajectory import Samples
+from ..trajectory import JointSamples
 from ..validation import FloatArray
 from .controller import ControllerResult
 from .timeline import Segment
@@ -39,7 +39,7 @@ class RunChunk:
 
     Attributes
     ----------
-    samples : Samples
+    samples : JointSamples
         The commanded joint motion at the controller period (SI).
     torque : ndarray (N, dof) or None
         Inverse-dynamics torques, N·m (None without a dynamic model).
@@ -47,7 +47,7 @@ class RunChunk:
         The simulated axis controllers on these samples (None without simulation).
     """
 
-    samples: Samples
+    samples: JointSamples
     torque: FloatArray | None
     controller: ControllerResult | None
 
@@ -81,7 +81,7 @@ class RunResult:
 
     Attributes
     ----------
-    samples : Samples or None
+    samples : JointSamples or None
         The commanded joint motion at the controller period (None when the run was
         streamed to a sink: the samples went there, chunk by chunk).
     torque : ndarray (N, dof) or None
@@ -105,7 +105,7 @@ class RunResult:
         Time of the last sample, s.
     """
 
-    samples: Samples | None
+    samples: JointSamples | None
     torque: FloatArray | None
     controller: ControllerResult | None
     events: list[Event]

@@ -25,7 +25,7 @@ import numpy as np
 from ..budget import check_sample_budget
 from ..program.instructions import SourceRef
 from ..robot import Robot
-from ..trajectory import Samples
+from ..trajectory import JointSamples
 from ..validation import FloatArray
 from .controller import AxisSimulator, ControllerDiverged, ControllerResult
 from .results import RunChunk, Sink
@@ -56,7 +56,7 @@ def total_sample_limit(settings: ExecutionSettings, streamed: bool) -> int | Non
 
 
 class RunStream:
-    """Samples, verifies, simulates and delivers the final part of a run's timeline.
+    """JointSamples, verifies, simulates and delivers the final part of a run's timeline.
 
     Parameters
     ----------
@@ -176,7 +176,7 @@ class RunStream:
         per_joint = self.max_error.tolist() if self.max_error is not None else []
         return {"per_joint": per_joint, "max": max(per_joint) if per_joint else None}
 
-    def held(self) -> tuple[Samples | None, FloatArray | None, ControllerResult | None]:
+    def held(self) -> tuple[JointSamples | None, FloatArray | None, ControllerResult | None]:
         """The kept samples, torques and controller result (all None for a streamed run)."""
         if self.sink is not None or not self.kept:
             return None, None, None
@@ -185,7 +185,7 @@ class RunStream:
             c = chunks[0]
             return c.samples, c.torque, c.controller
         s = [c.samples for c in chunks]
-        samples = Samples(*(np.concatenate([getattr(x, f) for x in s]) for f in ("t", "q", "qd", "qdd", "qddd")))
+        samples = JointSamples(*(np.concatenate([getattr(x, f) for x in s]) for f in ("t", "q", "qd", "qdd", "qddd")))
         torque = None if chunks[0].torque is None else np.concatenate([c.torque for c in chunks])
         controller = None
         if chunks[0].controller is not None:

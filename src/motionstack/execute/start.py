@@ -19,7 +19,7 @@ from ..errors import InvalidInput, MotionError, ProgramError
 from ..limits import evaluate, joint_constraints
 from ..program.instructions import JointTarget, PoseTarget, SourceRef
 from ..robot import Robot
-from ..trajectory import Samples
+from ..trajectory import JointSamples
 from ..validation import FloatArray, as_float_array
 from .targets import solve_ik
 from .verification import joint_units
@@ -98,7 +98,7 @@ def _target_joints(robot: Robot, name: str, target: PoseTarget | JointTarget) ->
 def _in_range(robot: Robot, q: FloatArray, what: str) -> FloatArray:
     z = np.zeros((1, robot.dof))
     report = evaluate(joint_constraints(robot.limits, quantities=("position",), units=joint_units(robot)),
-                      Samples(np.zeros(1), q[None, :], z, z, z))
+                      JointSamples(np.zeros(1), q[None, :], z, z, z))
     v = report.first_violation()
     if v is not None:
         raise InvalidInput(f"the start configuration ({what}) is out of range: {replace(v, time=None).describe()}")

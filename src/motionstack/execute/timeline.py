@@ -25,7 +25,7 @@ from ..cartesian import PoseTrajectory
 from ..errors import InvalidInput
 from ..limits import Constraint, JointLimits, evaluate, find_violations
 from ..program.instructions import SourceRef
-from ..trajectory import Samples, Trajectory
+from ..trajectory import JointSamples, Trajectory
 from ..validation import FloatArray
 
 if TYPE_CHECKING:
@@ -81,14 +81,14 @@ class TimelineSamples:
 
     Attributes
     ----------
-    samples : Samples
+    samples : JointSamples
         Joint states at the requested times.
     active : ndarray of int, shape (N,)
         Index of the segment active at each sample (the later one during an over-fly),
         ``-1`` while the robot holds still.
     """
 
-    samples: Samples
+    samples: JointSamples
     active: np.ndarray
 
     def __repr__(self) -> str:
@@ -127,7 +127,7 @@ def fly_overlap(a: Segment, b: Segment, limits: JointLimits, extra: Sequence[Con
         t = np.linspace(0.0, overlap, 101)
         sa = a.traj.sample(a.duration - overlap + t)
         sb = b.traj.sample(t)
-        both = Samples(t, sa.q + sb.q - b.q_start, sa.qd + sb.qd, sa.qdd + sb.qdd, sa.qddd + sb.qddd)
+        both = JointSamples(t, sa.q + sb.q - b.q_start, sa.qd + sb.qd, sa.qdd + sb.qdd, sa.qddd + sb.qddd)
         if not find_violations(both, limits, quantities=_KINEMATIC) and not (
                 extra and evaluate(tuple(extra), both).violations()):
             return overlap
@@ -209,7 +209,7 @@ class TimelineSampler:
         if n:
             self._carry = total[-1]
             self._t_last = float(t[-1])
-        return TimelineSamples(Samples(t, q, qd, qdd, qddd), active)
+        return TimelineSamples(JointSamples(t, q, qd, qdd, qddd), active)
 
 
 def sample_timeline(q_init: FloatArray, segments: list[Segment], t: FloatArray) -> TimelineSamples:

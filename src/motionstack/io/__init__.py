@@ -2,7 +2,7 @@
 
 Every file motionstack writes is written atomically. Every input file is read by
 :func:`read_text_file` (missing, directory, size and encoding errors in one line) and,
-for YAML, parsed by one safe loader. Samples (:class:`SampleTable`) are written by
+for YAML, parsed by one safe loader. JointSamples (:class:`SampleTable`) are written by
 :func:`write_samples` as CSV, JSON, NPZ, Parquet or ROS ``JointTrajectory`` YAML (by
 extension) and read back by :func:`read_samples` / :func:`load_trajectory`.
 

@@ -24,7 +24,7 @@ from ..errors import InvalidInput
 from ..quoting import short_repr
 from ..spatial import pose_to_position
 from ..timing import PiecewisePolynomial
-from ..trajectory import Samples
+from ..trajectory import JointSamples
 from ..validation import FloatArray
 from .sample_columns import ANGLE_UNITS, LENGTH_UNITS, ColumnLayout, column_names
 
@@ -155,7 +155,7 @@ class SampleTable:
 
     # -- construction --------------------------------------------------------------------
     @classmethod
-    def from_samples(cls, samples: Samples, *, joint_types: Sequence[str] | None = None,
+    def from_samples(cls, samples: JointSamples, *, joint_types: Sequence[str] | None = None,
                      joint_names: Sequence[str] | None = None, torque: ArrayLike | None = None,
                      tcp: ArrayLike | None = None) -> SampleTable:
         """A table of ``samples`` (positions, velocities, accelerations) plus optional torque and TCP pose.
@@ -165,8 +165,8 @@ class SampleTable:
         InvalidInput
             ``samples`` is not a :class:`~motionstack.trajectory.Samples`, or as the constructor.
         """
-        if not isinstance(samples, Samples):
-            raise InvalidInput(f"`samples` must be a Samples, got {type(samples).__name__}")
+        if not isinstance(samples, JointSamples):
+            raise InvalidInput(f"`samples` must be a JointSamples, got {type(samples).__name__}")
         return cls(t=samples.t, q=samples.q, qd=samples.qd, qdd=samples.qdd, torque=torque, tcp=tcp,
                    joint_types=tuple(joint_types or ()), joint_names=tuple(joint_names or ()))
 
@@ -250,13 +250,13 @@ class SampleTable:
                               axis=-1)
         return PiecewisePolynomial(t, np.ascontiguousarray(coeffs.transpose(1, 0, 2)).reshape(dof, n - 1, -1))
 
-    def samples(self) -> Samples:
+    def samples(self) -> JointSamples:
         """The stored samples as :class:`~motionstack.trajectory.Samples` at the stored times.
 
         Velocities, accelerations and jerks that are not stored come from :meth:`trajectory`.
         """
         s = self.trajectory().sample(self.t - self.t[0])
-        return Samples(self.t.copy(), self.q.copy(), s.qd if self.qd is None else self.qd.copy(),
+        return JointSamples(self.t.copy(), self.q.copy(), s.qd if self.qd is None else self.qd.copy(),
                        s.qdd if self.qdd is None else self.qdd.copy(), s.qddd)
 
     def __repr__(self) -> str:

@@ -10,7 +10,7 @@ from numpy.typing import ArrayLike
 
 from ..timing.extrema import Extrema, extrema
 from ..timing.piecewise import PiecewisePolynomial
-from ..trajectory import Samples
+from ..trajectory import JointSamples
 from ..validation import FloatArray
 from .knots import Knots
 
@@ -128,7 +128,7 @@ class InterpolatedTrajectory:
         """Number of joints."""
         return self.piecewise.dof
 
-    def sample(self, t: ArrayLike) -> Samples:
+    def sample(self, t: ArrayLike) -> JointSamples:
         """States at times ``t`` (s from the first knot, scalar or 1-D), shape (N, dof)."""
         return self.piecewise.sample(t)
 

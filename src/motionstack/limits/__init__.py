@@ -8,6 +8,7 @@ exact peaks, name the first violation and give the uniform time scale that satis
 motionstack uses this layer, and ``motionstack.dynamics`` uses their path form.
 """
 
+from .binding import Binding
 from .cartesian_limits import CartesianLimits
 from .check import check_samples, find_violations
 from .constraint import LIMIT_RTOL, Constraint, DynamicModel, Evaluation, PathForm, Violation
@@ -24,6 +25,7 @@ from .tool_constraints import TcpConstraint, UserConstraint, tcp_constraints
 
 __all__ = [
     "LIMIT_RTOL",
+    "Binding",
     "CartesianLimits",
     "Constraint",
     "ConstraintReport",

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
-from ..trajectory import Samples
+from ..trajectory import JointSamples
 from .constraint import JOINT_QUANTITIES, LIMIT_RTOL, Violation
 from .constraint_report import evaluate, verify
 from .joint_constraints import joint_constraints
@@ -19,13 +19,13 @@ from .joint_limits import JointLimits
 __all__ = ["check_samples", "find_violations"]
 
 
-def find_violations(samples: Samples, limits: JointLimits, *, rtol: float = LIMIT_RTOL,
+def find_violations(samples: JointSamples, limits: JointLimits, *, rtol: float = LIMIT_RTOL,
                     quantities: Iterable[str] = JOINT_QUANTITIES) -> list[Violation]:
     """Every limit of ``limits`` (among ``quantities``) that ``samples`` exceed, one per quantity.
 
     Parameters
     ----------
-    samples : Samples
+    samples : JointSamples
         Joint samples, arrays of shape (N, dof).
     limits : JointLimits
     rtol : float
@@ -41,15 +41,15 @@ def find_violations(samples: Samples, limits: JointLimits, *, rtol: float = LIMI
     return report.violations(rtol=rtol)
 
 
-def check_samples(samples: Samples, limits: JointLimits, *, rtol: float = LIMIT_RTOL,
+def check_samples(samples: JointSamples, limits: JointLimits, *, rtol: float = LIMIT_RTOL,
                   what: str = "trajectory", quantities: Iterable[str] = JOINT_QUANTITIES) -> None:
     """Raise :class:`~motionstack.LimitViolation` if any sample exceeds ``limits``.
 
     Examples
     --------
     >>> import numpy as np
-    >>> from motionstack import JointLimits, Samples
+    >>> from motionstack import JointLimits, JointSamples
     >>> z = np.zeros((1, 1))
-    >>> check_samples(Samples(np.zeros(1), z, z + 0.5, z, z), JointLimits(velocity=[1.0]))
+    >>> check_samples(JointSamples(np.zeros(1), z, z + 0.5, z, z), JointLimits(velocity=[1.0]))
     """
     verify(joint_constraints(limits, quantities=quantities), samples, what=what, rtol=rtol)

@@ -25,12 +25,12 @@ constraint takes the path form ``a(s)·s̈ + b(s)·ṡ² + c(s) ∈ C(s)``.
 Examples
 --------
 >>> import numpy as np
->>> from motionstack import JointLimits, Samples
+>>> from motionstack import JointLimits, JointSamples
 >>> from motionstack.limits import evaluate, joint_constraints
 >>> lim = JointLimits(velocity=[1.0, 2.0], acceleration=[4.0, 4.0])
 >>> t = np.array([0.0, 0.5])
 >>> qd = np.array([[0.5, 1.0], [1.5, 1.0]])
->>> s = Samples(t, np.zeros((2, 2)), qd, np.zeros((2, 2)), np.zeros((2, 2)))
+>>> s = JointSamples(t, np.zeros((2, 2)), qd, np.zeros((2, 2)), np.zeros((2, 2)))
 >>> report = evaluate(joint_constraints(lim), s)
 >>> round(report.time_scale, 6)
 1.5
@@ -191,9 +191,14 @@ class Evaluation:
     time_scale: float
 
     @property
-    def peak(self) -> FloatArray:
-        """Largest ratio per component, shape (m,) (zeros when there are no samples)."""
+    def peak_fraction(self) -> FloatArray:
+        """Largest ratio to the limit per component, shape (m,) (zeros when there are no samples)."""
         return np.max(self.ratio, axis=0) if self.ratio.shape[0] else np.zeros(self.ratio.shape[1])
+
+    @property
+    def peak_value(self) -> FloatArray:
+        """Largest absolute value per component, SI, shape (m,) (zeros when there are no samples)."""
+        return np.max(np.abs(self.values), axis=0) if self.values.shape[0] else np.zeros(self.values.shape[1])
 
     @property
     def worst(self) -> float:
@@ -237,8 +242,9 @@ class Constraint(ABC):
 
     def describe_violation(self, component: int, time: float, peak_time: float, value: float) -> Violation:
         """The :class:`Violation` for component ``component`` (0-based)."""
-        return Violation(self.quantity, self._joint_number(component), time, abs(value),
+        return Violation(self.quantity, self.joint_number(component), time, abs(value),
                          self.limit_of(component), self.unit, peak_time)
 
-    def _joint_number(self, component: int) -> int | None:
+    def joint_number(self, component: int) -> int | None:
+        """The joint (from 1) that component `component` (0-based) bounds; `None` for a tool quantity."""
         return component + 1

@@ -11,6 +11,9 @@ from typing import Any
 
 from ..errors import LimitViolation
 from ..validation import FloatArray
+import numpy as np
+
+from .binding import Binding
 from .constraint import LIMIT_RTOL, Constraint, Evaluation, Violation
 
 __all__ = ["ConstraintReport", "evaluate", "verify"]
@@ -32,9 +35,32 @@ class ConstraintReport:
         """Largest ratio to a limit over every constraint (``≤ 1`` when all hold)."""
         return max((e.worst for e in self.evaluations), default=0.0)
 
-    def peaks(self) -> dict[str, FloatArray]:
-        """Largest ratio per component, keyed by quantity."""
-        return {e.constraint.quantity: e.peak for e in self.evaluations}
+    def peak_fractions(self) -> dict[str, FloatArray]:
+        """Largest ratio to the limit per component (joint), keyed by quantity, shape (m,) each."""
+        return {e.constraint.quantity: e.peak_fraction for e in self.evaluations}
+
+    def peak_values(self) -> dict[str, FloatArray]:
+        """Largest absolute value per component (joint), SI, keyed by quantity, shape (m,) each."""
+        return {e.constraint.quantity: e.peak_value for e in self.evaluations}
+
+    @property
+    def binding(self) -> Binding | None:
+        """The constraint component closest to (or furthest past) its limit; ``None`` with no constraints.
+
+        Its joint is numbered from 1 (``None`` for a quantity that is not a joint's).
+        """
+        best: tuple[float, Evaluation, int] | None = None
+        for e in self.evaluations:
+            if e.ratio.size == 0:
+                continue
+            peak = e.peak_fraction
+            j = int(np.argmax(peak))
+            if best is None or peak[j] > best[0]:
+                best = (float(peak[j]), e, j)
+        if best is None:
+            return None
+        fraction, e, j = best
+        return Binding(e.constraint.quantity, e.constraint.joint_number(j), fraction)
 
     def violations(self, *, rtol: float = LIMIT_RTOL) -> list[Violation]:
         """One :class:`Violation` per violated constraint, in the order of the constraints."""
@@ -52,7 +78,7 @@ class ConstraintReport:
 
 
 def evaluate(constraints: Iterable[Constraint], samples: Any) -> ConstraintReport:
-    """Evaluate every constraint on ``samples`` (joint ``Samples`` or ``PoseSamples``)."""
+    """Evaluate every constraint on ``samples`` (joint ``JointSamples`` or ``PoseSamples``)."""
     return ConstraintReport(tuple(c.evaluate(samples) for c in constraints))
 
 

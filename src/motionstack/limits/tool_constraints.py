@@ -48,7 +48,7 @@ class TcpConstraint(Constraint):
     def limit_of(self, component: int) -> float:
         return self.limit
 
-    def _joint_number(self, component: int) -> int | None:
+    def joint_number(self, component: int) -> int | None:
         return None
 
     def scale_for_ratio(self, ratio: float) -> float:
@@ -121,7 +121,7 @@ class UserConstraint(Constraint):
     def limit_of(self, component: int) -> float:
         return float(self.limit[component if self.limit.shape[0] > 1 else 0])
 
-    def _joint_number(self, component: int) -> int | None:
+    def joint_number(self, component: int) -> int | None:
         return component + 1 if self.per_joint else None
 
     def scale_for_ratio(self, ratio: float) -> float:

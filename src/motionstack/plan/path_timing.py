@@ -16,7 +16,7 @@ from numpy.typing import ArrayLike
 from ..errors import InvalidInput
 from ..joint import point_to_point
 from ..limits import JointLimits
-from ..trajectory import Samples
+from ..trajectory import JointSamples
 from ..validation import FloatArray, as_float_array, as_times
 
 __all__ = ["PlannedTrajectory", "time_path"]
@@ -47,7 +47,7 @@ class PlannedTrajectory:
     def dof(self) -> int:
         return int(self.waypoints.shape[1])
 
-    def sample(self, t: ArrayLike) -> Samples:
+    def sample(self, t: ArrayLike) -> JointSamples:
         """States at times ``t`` (s); shape (N, dof) each; clamped outside [0, duration]."""
         tt, _ = as_times("t", t)
         tc = np.clip(tt, 0.0, self.duration)
@@ -68,7 +68,7 @@ class PlannedTrajectory:
             qd[sel] = s.qd * dq
             qdd[sel] = s.qdd * dq
             qddd[sel] = s.qddd * dq
-        return Samples(t=tt, q=q, qd=qd, qdd=qdd, qddd=qddd)
+        return JointSamples(t=tt, q=q, qd=qd, qdd=qdd, qddd=qddd)
 
 
 def time_path(path: ArrayLike, *, limits: JointLimits | None = None, robot=None) -> PlannedTrajectory:  # noqa: ANN001

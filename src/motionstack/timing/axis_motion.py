@@ -19,7 +19,7 @@ from numpy.typing import ArrayLike
 
 from ..errors import InvalidInput, LimitViolation
 from ..limits import JointLimits, joint_constraints
-from ..trajectory import Samples
+from ..trajectory import JointSamples
 from ..validation import (
     FloatArray,
     as_positive_scalar,
@@ -311,7 +311,7 @@ class SynchronizedMotion:
         """Number of axes."""
         return self.trajectory.dof
 
-    def sample(self, t: ArrayLike) -> Samples:
+    def sample(self, t: ArrayLike) -> JointSamples:
         """States at times ``t`` (s, scalar or 1-D array); arrays of shape (N, dof)."""
         return self.trajectory.sample(t)
 

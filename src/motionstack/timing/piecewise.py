@@ -20,7 +20,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..errors import InvalidInput
-from ..trajectory import Samples
+from ..trajectory import JointSamples
 from ..validation import FloatArray, as_float_array, as_times
 from .polynomial_extrema import Extrema, derivative_coeffs, piece_extrema
 
@@ -126,7 +126,7 @@ class PiecewisePolynomial:
         """Ascending local coefficients, shape (dof, K, d + 1) (a copy)."""
         return self._coeffs.copy()
 
-    def sample(self, t: ArrayLike) -> Samples:
+    def sample(self, t: ArrayLike) -> JointSamples:
         """States at times ``t`` (s, scalar or 1-D); arrays of shape (N, dof)."""
         times, _ = as_times("t", t)
         tc = np.clip(times, 0.0, self._duration)
@@ -134,7 +134,7 @@ class PiecewisePolynomial:
         dof, k = self._dof, self._coeffs.shape[1]
         if n == 0:
             empty = np.zeros((0, dof))
-            return Samples(times, empty, empty.copy(), empty.copy(), empty.copy())
+            return JointSamples(times, empty, empty.copy(), empty.copy(), empty.copy())
         if dof == 1 and self._coeffs.shape[2] == 4:
             return self._sample_one_cubic(times, tc)
         if n < 2 or np.all(tc[1:] >= tc[:-1]):
@@ -161,9 +161,9 @@ class PiecewisePolynomial:
                 acc *= dt
                 acc += rep[i]
             out.append(acc.T)
-        return Samples(times, out[0], out[1], out[2], out[3])
+        return JointSamples(times, out[0], out[1], out[2], out[3])
 
-    def _sample_one_cubic(self, times: FloatArray, tc: FloatArray) -> Samples:
+    def _sample_one_cubic(self, times: FloatArray, tc: FloatArray) -> JointSamples:
         """One joint of cubic pieces (the normalised profile of phase-synchronised motion).
 
         Sorted times: count the samples per piece with one reverse search and spread the
@@ -184,7 +184,7 @@ class PiecewisePolynomial:
         q = ((c3 * dt + c2) * dt + c1) * dt + c0
         qd = (d3 * dt + d2) * dt + c1
         qdd = j * dt + d2
-        return Samples(times, q[:, None], qd[:, None], qdd[:, None], j[:, None])
+        return JointSamples(times, q[:, None], qd[:, None], qdd[:, None], j[:, None])
 
     def _cubic_rows(self) -> FloatArray:
         if self._rows is not None:

@@ -13,7 +13,7 @@ from typing import Protocol
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..trajectory import Samples
+from ..trajectory import JointSamples
 from ..validation import FloatArray, as_times
 from .laws import LawValues, NormalizedLaw
 from .piecewise import PiecewisePolynomial
@@ -107,7 +107,7 @@ class SynchronizedTrajectory:
         """Number of joints."""
         return int(self.q0.shape[0])
 
-    def sample(self, t: ArrayLike) -> Samples:
+    def sample(self, t: ArrayLike) -> JointSamples:
         """States at times ``t`` (s, scalar or 1-D); arrays of shape (N, dof)."""
         times, _ = as_times("t", t)
         tc = np.clip(times, 0.0, self.duration)
@@ -119,7 +119,7 @@ class SynchronizedTrajectory:
         for k, x in enumerate((s, sd, sdd, sddd)):
             np.multiply(col, x, out=out[k])
         out[0] += self.q0[:, None]
-        return Samples(times, out[0].T, out[1].T, out[2].T, out[3].T)
+        return JointSamples(times, out[0].T, out[1].T, out[2].T, out[3].T)
 
     def __repr__(self) -> str:
         return f"SynchronizedTrajectory(dof={self.dof}, duration={self.duration:.6g})"

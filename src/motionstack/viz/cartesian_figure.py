@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import InvalidInput
-from ..trajectory import Samples
+from ..trajectory import JointSamples
 from ..validation import FloatArray
 from .display_units import joint_display
 from .event_marks import draw_event_marks, event_marks
@@ -29,7 +29,7 @@ __all__ = ["cartesian_move_figure", "plot_cartesian_move"]
 def cartesian_move_figure(
     positions: FloatArray,
     rotations: FloatArray,
-    joints: Samples,
+    joints: JointSamples,
     *,
     title: str = "",
     frames: int = 12,
@@ -51,7 +51,7 @@ def cartesian_move_figure(
         Tool positions along the path, m.
     rotations : ndarray, shape (N, 3, 3)
         Tool orientations there.
-    joints : Samples
+    joints : JointSamples
         The joint motion (SI).
     frames : int
         Number of tool frames drawn along the path (≥ 2).
@@ -143,7 +143,7 @@ def cartesian_move_figure(
 def plot_cartesian_move(
     positions: FloatArray,
     rotations: FloatArray,
-    joints: Samples,
+    joints: JointSamples,
     path: str | os.PathLike[str],
     *,
     title: str = "",

@@ -10,7 +10,7 @@ import os
 from collections.abc import Iterable, Sequence
 from typing import Any
 
-from ..trajectory import Samples
+from ..trajectory import JointSamples
 from .display_units import joint_display
 from .event_marks import draw_event_marks, event_marks
 from .figure_output import pyplot, save_figure
@@ -22,7 +22,7 @@ _ROWS = ("position", "velocity", "acceleration", "jerk")
 
 
 def motion_profile_figure(
-    samples: Samples,
+    samples: JointSamples,
     *,
     title: str = "",
     unit: str = "rad",
@@ -39,7 +39,7 @@ def motion_profile_figure(
 
     Parameters
     ----------
-    samples : Samples
+    samples : JointSamples
         The sampled motion (SI units: rad or m, s).
     title : str
         Figure title (give its units, e.g. ``"double_s: 0 → 90 deg"``).
@@ -97,7 +97,7 @@ def motion_profile_figure(
 
 
 def plot_motion_profile(
-    samples: Samples,
+    samples: JointSamples,
     path: str | os.PathLike[str],
     *,
     title: str = "",
