@@ -27,7 +27,7 @@ from .paths import (
     Stationary,
     polyline,
 )
-from .pose_trajectory import PoseSamples, PoseTrajectory, TimeScaledPose, TimeWarp, TimeWarpedPose
+from .pose_trajectory import POSE_DOF, PoseSamples, PoseTrajectory, TimeScaledPose, TimeWarp, TimeWarpedPose
 from .ruled import (
     AREA_FORMS,
     BaseCurve,
@@ -51,6 +51,7 @@ __all__ = [
     "OrientationSpline",
     "Path",
     "Polyline",
+    "POSE_DOF",
     "PoseSamples",
     "PoseTrajectory",
     "QuadraticBlend",

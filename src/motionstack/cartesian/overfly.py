@@ -24,7 +24,7 @@ from numpy.typing import ArrayLike
 from ..errors import InvalidInput
 from ..validation import FloatArray, as_positive_scalar, as_scalar, as_times
 from .paths import _GL_W, _GL_X, _LENGTH_EPS, Path, as_point
-from .pose_trajectory import PoseSamples, PoseTrajectory
+from .pose_trajectory import POSE_DOF, PoseSamples, PoseTrajectory
 
 __all__ = ["OverflownPoses", "Transition", "overfly", "blend"]
 
@@ -52,6 +52,9 @@ class Transition:
     depart_distance: float
     land_distance: float
     coefficients: FloatArray
+
+    #: A pose has 6 coordinates (3 of position, 3 of rotation): the `dof` of the trajectory protocol.
+    dof = POSE_DOF
 
     @property
     def acceleration(self) -> FloatArray:
@@ -240,6 +243,9 @@ class OverflownPoses:
         self.second = second
         self.overlap = overlap
         self.offset = float(first.duration - overlap)
+
+    #: A pose has 6 coordinates (3 of position, 3 of rotation): the `dof` of the trajectory protocol.
+    dof = POSE_DOF
 
     @property
     def duration(self) -> float:

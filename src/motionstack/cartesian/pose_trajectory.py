@@ -20,14 +20,19 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..errors import InvalidInput
+from ..trajectory import Samples, Trajectory
 from ..validation import FloatArray, as_positive_scalar, as_times
 
-__all__ = ["PoseSamples", "PoseTrajectory", "TimeScaledPose", "TimeWarp", "TimeWarpedPose"]
+__all__ = ["POSE_DOF", "PoseSamples", "PoseTrajectory", "TimeScaledPose", "TimeWarp", "TimeWarpedPose"]
+
+
+#: The number of coordinates of a pose trajectory (a rigid-body pose: 3 of position, 3 of rotation).
+POSE_DOF = 6
 
 
 @dataclass(frozen=True, slots=True, eq=False)
-class PoseSamples:
-    """Sampled tool poses (world frame).
+class PoseSamples(Samples):
+    """Sampled tool poses (world frame), on the shared samples base (``t`` and named channels).
 
     Attributes
     ----------
@@ -55,7 +60,6 @@ class PoseSamples:
     ([0.1, 0.0, 0.0], 2)
     """
 
-    t: FloatArray
     position: FloatArray
     rotation: FloatArray
     velocity: FloatArray
@@ -65,9 +69,6 @@ class PoseSamples:
     angular_acceleration: FloatArray
     s: FloatArray
     s_dot: FloatArray
-
-    def __len__(self) -> int:
-        return int(self.t.shape[0])
 
     @property
     def poses(self) -> FloatArray:
@@ -84,13 +85,12 @@ class PoseSamples:
 
 
 @runtime_checkable
-class PoseTrajectory(Protocol):
-    """What every timed Cartesian motion offers: a duration and vectorised pose sampling."""
+class PoseTrajectory(Trajectory, Protocol):
+    """A trajectory whose samples are poses: ``duration``, ``dof`` (6) and vectorised ``sample``.
 
-    @property
-    def duration(self) -> float:
-        """Total time, s."""
-        ...
+    The one trajectory protocol of :mod:`motionstack.trajectory`, with
+    :class:`PoseSamples` as its samples.
+    """
 
     def sample(self, t: ArrayLike) -> PoseSamples:
         """Poses and their derivatives at times ``t`` (s, scalar or 1-D), world frame."""
@@ -132,6 +132,8 @@ class TimeScaledPose:
     def duration(self) -> float:
         """Total time, s."""
         return self.inner.duration * self.k
+
+    dof = POSE_DOF
 
     def sample(self, t: ArrayLike) -> PoseSamples:
         """Samples of ``inner`` at ``t / k`` with derivatives divided by the powers of ``k``."""
@@ -187,6 +189,9 @@ class TimeWarpedPose:
             raise InvalidInput(f"`warp` must have `duration` and `path_state(t)`, got {type(warp).__name__}")
         self.inner = inner
         self.warp = warp
+
+    #: A pose has 6 coordinates (3 of position, 3 of rotation): the `dof` of the trajectory protocol.
+    dof = POSE_DOF
 
     @property
     def duration(self) -> float:

@@ -32,7 +32,7 @@ from scipy.spatial.transform import Rotation, Slerp
 from ..errors import InvalidInput
 from ..validation import FloatArray, as_float_array, as_positive_scalar, as_times, check_choice
 from .paths import Path
-from .pose_trajectory import PoseSamples, PoseTrajectory
+from .pose_trajectory import POSE_DOF, PoseSamples, PoseTrajectory
 
 __all__ = ["AREA_FORMS", "BaseCurve", "PoseRuledSurface", "RuledPoseTrajectory", "SurfaceArea", "as_base_curve"]
 
@@ -385,6 +385,9 @@ class RuledPoseTrajectory:
                 raise InvalidInput("`reference_times` must be increasing, one per reference rotation")
             self._slerp = Slerp(times, self._refs)
             self._ref_range = (float(times[0]), float(times[-1]))
+
+    #: A pose has 6 coordinates (3 of position, 3 of rotation): the `dof` of the trajectory protocol.
+    dof = POSE_DOF
 
     @property
     def duration(self) -> float:

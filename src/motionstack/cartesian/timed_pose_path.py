@@ -25,7 +25,7 @@ from ..trajectory import JointSamples, Trajectory
 from ..validation import as_positive_scalar, as_scalar, as_times
 from .orientation import OrientationInterpolator
 from .paths import Path
-from .pose_trajectory import PoseSamples
+from .pose_trajectory import POSE_DOF, PoseSamples
 
 __all__ = ["TimedPosePath", "plan_pose_trajectory"]
 
@@ -62,6 +62,9 @@ class TimedPosePath:
     def rescaled(self, time_scale: float) -> TimedPosePath:
         """The same motion with another uniform time scale (``time_scale`` > 0)."""
         return TimedPosePath(self.path, self.orientation, self.timing, time_scale=time_scale)
+
+    #: A pose has 6 coordinates (3 of position, 3 of rotation): the `dof` of the trajectory protocol.
+    dof = POSE_DOF
 
     @property
     def duration(self) -> float:

@@ -21,7 +21,7 @@ from numpy.typing import ArrayLike
 from scipy.interpolate import CubicSpline
 from scipy.spatial.transform import Rotation, RotationSpline
 
-from ..cartesian import PoseSamples
+from ..cartesian import POSE_DOF, PoseSamples
 from ..errors import InvalidInput
 from ..spatial import as_pose, pose_inverse, pose_to_position, position_to_pose
 from ..validation import FloatArray, as_float_array, as_positive_scalar, as_times
@@ -116,6 +116,9 @@ class PolishingTrajectory:
         self.points = X
         self._pos = CubicSpline(self.knot_times, T[:, :3, 3], bc_type="clamped")
         self._rot = RotationSpline(self.knot_times, rots)
+
+    #: A pose has 6 coordinates (3 of position, 3 of rotation): the `dof` of the trajectory protocol.
+    dof = POSE_DOF
 
     @property
     def duration(self) -> float:
