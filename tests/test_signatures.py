@@ -36,6 +36,14 @@ BOUNDARY_WORDS = {
     "start_velocity", "end_velocity", "initial_velocity", "final_velocity",
 }
 SYNC_WORDS = {"synchronization", "synchronisation", "synchronize", "synchronise"}
+# data arguments that may be omitted (not options): (callable, parameter) -> why
+OMITTABLE_DATA = {
+    ("motionstack.spatial.pose.make_pose", "R"): "a pose's rotation; omitted: the identity",
+    ("motionstack.spatial.pose.make_pose", "p"): "a pose's position; omitted: the origin",
+    ("motionstack.spatial.rotation.rotation_angle", "R_b"): "the second rotation; omitted: the identity",
+    ("motionstack.io.yaml_loader.YamlDocument.where", "path"): "the key path in the document; omitted: its root",
+    ("motionstack.io.yaml_loader.YamlDocument.error", "path"): "the key path in the document; omitted: its root",
+}
 LOOSE_CARTESIAN = {"linear_speed", "linear_velocity", "linear_acceleration", "linear_jerk",
                    "angular_speed", "angular_velocity", "angular_acceleration", "angular_jerk"}
 
@@ -115,7 +123,8 @@ def _problems(qualname: str, obj: object) -> list[str]:
                 out.append("an optional `robot` must be keyword-only")
         if n in LOOSE_CARTESIAN and not _is_samples_or_result(obj):
             out.append(f"`{n}`: Cartesian limits travel as one `CartesianLimits`")
-        if (p.default is not p.empty and p.kind is p.POSITIONAL_OR_KEYWORD and not inspect.isclass(obj)):
+        if (p.default is not p.empty and p.kind is p.POSITIONAL_OR_KEYWORD and not inspect.isclass(obj)
+                and (qualname, n) not in OMITTABLE_DATA):
             out.append(f"`{n}` has a default, so it is an option: make it keyword-only (after `*`)")
         if n == "sync" and p.annotation in (str, "str", p.empty):
             out.append("`sync` must be annotated with the Literal of its choices")

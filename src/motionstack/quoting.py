@@ -22,7 +22,7 @@ _REPR.maxother = QUOTE_LIMIT
 _REPR.maxlong = 40
 
 
-def short_repr(value: object, limit: int = QUOTE_LIMIT) -> str:
+def short_repr(value: object, *, limit: int = QUOTE_LIMIT) -> str:
     """``repr(value)`` on one line, cut to at most ``limit`` characters (``…`` marks a cut).
 
     Built with :mod:`reprlib`, so the cost is bounded too: a deeply nested or huge value

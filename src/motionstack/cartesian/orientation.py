@@ -228,7 +228,7 @@ class OrientationSpline:
         return R, w, a
 
 
-def orientation_interpolator(R_i: ArrayLike, R_f: ArrayLike, method: str = "slerp", *,
+def orientation_interpolator(R_i: ArrayLike, R_f: ArrayLike, *, method: str = "slerp",
                              seq: str = "ZYZ") -> OrientationInterpolator:
     """The interpolator from ``R_i`` to ``R_f`` for ``method``.
 

@@ -146,9 +146,9 @@ def overfly(
     >>> tr.duration, tr.land_distance, tr.depart_point.round(4).tolist(), tr.land_point.tolist()
     (6.0, 6.0, [1.9487, 6.154], [7.0, 9.0])
     """
-    a = as_point("A", A, None)
-    b = as_point("B", B, a.shape[0])
-    c = as_point("C", C, a.shape[0])
+    a = as_point("A", A, dim=None)
+    b = as_point("B", B, dim=a.shape[0])
+    c = as_point("C", C, dim=a.shape[0])
     big_t, d1, d2 = _timing(v1, v2, duration, depart)
     ab, bc = b - a, c - b
     lab, lbc = float(np.linalg.norm(ab)), float(np.linalg.norm(bc))

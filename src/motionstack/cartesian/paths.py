@@ -49,7 +49,7 @@ _CORNER_EPS = 1e-6  # rad: tangent directions differing by more than this make a
 _GL_X, _GL_W = np.polynomial.legendre.leggauss(24)
 
 
-def as_point(name: str, value: ArrayLike, dim: int | None = 3) -> FloatArray:
+def as_point(name: str, value: ArrayLike, *, dim: int | None = 3) -> FloatArray:
     """A finite point (or vector) of ``dim`` coordinates (2 or 3 when ``dim`` is None)."""
     p = as_float_array(name, value)
     if p.ndim != 1 or (dim is not None and p.shape[0] != dim) or (dim is None and p.shape[0] not in (2, 3)):
@@ -139,7 +139,7 @@ class Stationary(_PathBase):
     length = 0.0
 
     def __init__(self, point: ArrayLike) -> None:
-        self.p = as_point("point", point, None)
+        self.p = as_point("point", point, dim=None)
 
     def derivatives(self, s: ArrayLike) -> tuple[FloatArray, FloatArray, FloatArray]:
         """``(p, 0, 0)`` for every ``s``."""
@@ -156,8 +156,8 @@ class Line(_PathBase):
     """The segment from ``p0`` to ``p1`` (2-D or 3-D), parameterised by arc length."""
 
     def __init__(self, p0: ArrayLike, p1: ArrayLike) -> None:
-        self.p0 = as_point("p0", p0, None)
-        self.p1 = as_point("p1", p1, self.p0.shape[0])
+        self.p0 = as_point("p0", p0, dim=None)
+        self.p1 = as_point("p1", p1, dim=self.p0.shape[0])
         d = self.p1 - self.p0
         self.length = float(np.linalg.norm(d))
         if self.length < _LENGTH_EPS:
@@ -282,10 +282,10 @@ class QuadraticBlend(_PathBase):
     """
 
     def __init__(self, p0: ArrayLike, control: ArrayLike, p2: ArrayLike) -> None:
-        self.p0 = as_point("p0", p0, None)
+        self.p0 = as_point("p0", p0, dim=None)
         dim = self.p0.shape[0]
-        self.control = as_point("control", control, dim)
-        self.p2 = as_point("p2", p2, dim)
+        self.control = as_point("control", control, dim=dim)
+        self.p2 = as_point("p2", p2, dim=dim)
         self._a = self.control - self.p0
         self._b = self.p2 - 2.0 * self.control + self.p0
         if np.linalg.norm(self._a) < _LENGTH_EPS or np.linalg.norm(self.p2 - self.control) < _LENGTH_EPS:

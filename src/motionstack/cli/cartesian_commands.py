@@ -156,12 +156,12 @@ def move(
     if pv is None:
         same = np.linalg.norm(T1[:3, 3] - T0[:3, 3]) < 1e-9
         path = Stationary(T0[:3, 3]) if same else Line(T0[:3, 3], T1[:3, 3])
-        rot = orientation_interpolator(R0, R1, orientation)
+        rot = orientation_interpolator(R0, R1, method=orientation)
     else:
         Tv = position_to_pose(pv)
         if circular:
             path = Arc.through(T0[:3, 3], Tv[:3, 3], T1[:3, 3])
-            rot = orientation_interpolator(R0, R1, orientation)
+            rot = orientation_interpolator(R0, R1, method=orientation)
         else:
             pts = np.stack([T0[:3, 3], Tv[:3, 3], T1[:3, 3]])
             shorter = float(np.min(np.linalg.norm(np.diff(pts, axis=0), axis=1)))

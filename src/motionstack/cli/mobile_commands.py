@@ -223,15 +223,15 @@ def _reference(text: str):  # noqa: ANN202
         return getattr(references, text)()
     path = Path(text)
     if path.suffix.lower() != ".csv":
-        raise InvalidInput(f"unknown `--reference` {short_repr(text, 60)}; choose one of: "
+        raise InvalidInput(f"unknown `--reference` {short_repr(text, limit=60)}; choose one of: "
                            f"{', '.join(_CURVES)} or a FILE.csv")
-    shown = display_path(path, 60)
+    shown = display_path(path, limit=60)
     body = read_text_file(path, "`--reference` file")  # missing, a directory, too large, not UTF-8
     try:
         data = np.loadtxt(io.StringIO(body), delimiter=",", skiprows=1, ndmin=2)
     except ValueError as exc:
         raise InvalidInput(f"`--reference` {shown}: not a numeric CSV with a header line (time, x, y, …): "
-                           f"{short_repr(str(exc), 80)}") from None
+                           f"{short_repr(str(exc), limit=80)}") from None
     if data.shape[1] < 3:
         raise InvalidInput(f"`--reference` {shown} needs the columns time, x, y; got {data.shape[1]} column(s)")
     if data.shape[0] < 2 or not np.all(np.isfinite(data)):

@@ -61,7 +61,7 @@ def _read_waypoints(path: Path) -> tuple[np.ndarray, np.ndarray | None]:
     from ..quoting import short_repr
 
     text = read_text_file(path, "`--waypoints` file")  # missing, a directory, too large, not UTF-8
-    shown = display_path(path, 60)
+    shown = display_path(path, limit=60)
     lines = [ln.strip() for ln in text.splitlines() if ln.strip() and not ln.lstrip().startswith("#")]
     header = None
     if lines:
@@ -75,7 +75,7 @@ def _read_waypoints(path: Path) -> tuple[np.ndarray, np.ndarray | None]:
         try:
             rows.append([float(c) for c in line.split(",")])
         except ValueError:
-            raise InvalidInput(f"`--waypoints`: {shown} row {i + 1} is not numeric: {short_repr(line, 80)}") from None
+            raise InvalidInput(f"`--waypoints`: {shown} row {i + 1} is not numeric: {short_repr(line, limit=80)}") from None
     if len(rows) < 2:
         raise InvalidInput(f"`--waypoints`: {shown} needs at least 2 waypoint rows, got {len(rows)}")
     if len({len(r) for r in rows}) > 1:

@@ -90,7 +90,7 @@ def _locate_bad_cell(lines: list[str], width: int, origin: str) -> InvalidInput:
             try:
                 float(cell)
             except ValueError:
-                return InvalidInput(f"{origin}, row {r}, column {c}: {short_repr(cell.strip(), 40)} is not a number")
+                return InvalidInput(f"{origin}, row {r}, column {c}: {short_repr(cell.strip(), limit=40)} is not a number")
     return InvalidInput(f"{origin}: cannot read the numbers")  # pragma: no cover - loadtxt and float agree
 
 
@@ -165,7 +165,7 @@ def read_samples_csv(path: str | os.PathLike[str], *, max_samples: int = DEFAULT
     bad = ~np.isfinite(table)
     if bad.any():
         r, c = (int(v) for v in np.argwhere(bad)[0])
-        raise InvalidInput(f"{origin}, row {r + 2}, column {c + 1}: {short_repr(body[r].split(',')[c].strip(), 40)} "
+        raise InvalidInput(f"{origin}, row {r + 2}, column {c + 1}: {short_repr(body[r].split(',')[c].strip(), limit=40)} "
                            "is not a finite number")
     try:
         return SampleTable.from_matrix(table, layout, label=lambda i: f"row {i + 2}")

@@ -135,7 +135,7 @@ def read_samples_json(path: str | os.PathLike[str], *, max_samples: int = DEFAUL
             data[:, c] = np.array(values, dtype=np.float64)
         except (TypeError, ValueError):
             i = next(i for i, v in enumerate(values) if isinstance(v, bool) or not isinstance(v, int | float))
-            raise InvalidInput(f"{origin}, key {short_repr(name)}, sample {i + 1}: {short_repr(values[i], 40)} "
+            raise InvalidInput(f"{origin}, key {short_repr(name)}, sample {i + 1}: {short_repr(values[i], limit=40)} "
                                "is not a number") from None
     joint_names = check_metadata(origin, doc.get("joint_names"), doc.get("joint_types"), layout.joint_types)
     try:

@@ -127,7 +127,7 @@ def _number_rows(origin: str, points: list[Any], key: str, dof: int, required: b
     except ValueError:
         i, j = next((i, j) for i, r in enumerate(rows) for j, v in enumerate(r) if not _is_number(v))
         raise InvalidInput(f"{origin}, point {i + 1}: `{key}` value {j + 1} is not a number: "
-                           f"{short_repr(rows[i][j], 40)}") from None
+                           f"{short_repr(rows[i][j], limit=40)}") from None
 
 
 def _is_number(v: Any) -> bool:

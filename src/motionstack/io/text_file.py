@@ -14,7 +14,7 @@ __all__ = ["MAX_TEXT_BYTES", "display_path", "read_text_file"]
 MAX_TEXT_BYTES = 4 * 1024 * 1024
 
 
-def display_path(path: str | os.PathLike[str], limit: int = 80) -> str:
+def display_path(path: str | os.PathLike[str], *, limit: int = 80) -> str:
     """``path`` quoted for a message, at most ``limit`` characters (the end kept: the file name).
 
     Examples

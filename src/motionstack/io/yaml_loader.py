@@ -75,7 +75,7 @@ _SEQ = "tag:yaml.org,2002:seq"
 # ---- the refusals' messages, one wording for both readers ------------------------------------
 
 def _alias_message(anchor: str) -> str:
-    return f"YAML aliases are not allowed (*{short_repr(anchor, 40)[1:-1]}); write the value out"
+    return f"YAML aliases are not allowed (*{short_repr(anchor, limit=40)[1:-1]}); write the value out"
 
 
 def _depth_message() -> str:
@@ -88,7 +88,7 @@ def _duplicate_message(key: Any, first_line: int | None) -> str:
 
 
 def _tag_message(tag: str) -> str:
-    return f"the tag {short_repr(tag, 60)} is not supported here; remove it"
+    return f"the tag {short_repr(tag, limit=60)} is not supported here; remove it"
 
 
 _KEY_MESSAGE = "mapping keys must be plain values (names or numbers)"
@@ -255,7 +255,7 @@ def _scalar(loader: _Loader, node: Node) -> Any:
     try:
         return loader.construct_object(node, deep=True)
     except ValueError as exc:
-        raise _Refused(f"the value {short_repr(getattr(node, 'value', ''), 40)} cannot be read "
+        raise _Refused(f"the value {short_repr(getattr(node, 'value', ''), limit=40)} cannot be read "
                        f"({_message(exc, 60)})", node.start_mark) from None
 
 

@@ -94,7 +94,7 @@ def cartesian_move_figure(
     fig = plt.figure(figsize=(13, 2.1 * n_right + 1.5), layout="constrained")
     grid = fig.add_gridspec(n_right, 2, width_ratios=(1.1, 1.0))
     ax3 = fig.add_subplot(grid[:, 0], projection="3d")
-    path_handles = draw_path_3d(ax3, positions, rotations, frames=frames, via=via)
+    path_handles = draw_path_3d(ax3, positions, rotations=rotations, frames=frames, via=via)
     ax3.set_title("tool path [m]")
     colors = joint_colors(dof)
     joint_axes, curves = [], []

@@ -33,7 +33,7 @@ def equal_3d_limits(ax: Any, points: FloatArray, *, margin: float = 0.1) -> None
     ax.set_zlabel("z [m]")
 
 
-def draw_path_3d(ax: Any, positions: FloatArray, rotations: FloatArray | None = None, *, frames: int = 12,
+def draw_path_3d(ax: Any, positions: FloatArray, *, rotations: FloatArray | None = None, frames: int = 12,
                  via: FloatArray | None = None) -> list[Any]:
     """Draw the path (N, 3; m), ``frames`` tool frames and the start / via / end markers.
 
