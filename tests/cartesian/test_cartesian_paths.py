@@ -190,7 +190,12 @@ def test_corner_curvature_slows_the_whole_motion_to_the_limits():
         (lambda: overfly([3, 3], [1, 9], [8, 9], -1.0, 2.0, duration=1), "`v1` must be finite and > 0"),
         (lambda: SlerpInterpolation(np.eye(3) * 2, np.eye(3)), "R_i"),
         (lambda: CartesianLimits(linear_velocity=0.0, linear_acceleration=1.0), "`linear_velocity` must be finite and > 0"),
-        (lambda: CartesianLimits(linear_velocity=1.0, linear_acceleration=1.0, angular_velocity=1.0), "give both `angular_velocity`"),
+        (lambda: plan_pose_trajectory(Line([0, 0, 0], [1, 0, 0]), ConstantOrientation(np.eye(3)),
+                                      CartesianLimits(linear_velocity=1.0, linear_acceleration=1.0, angular_velocity=1.0)),
+         "give both `angular_velocity`"),
+        (lambda: plan_pose_trajectory(Line([0, 0, 0], [1, 0, 0]), ConstantOrientation(np.eye(3)),
+                                      CartesianLimits(linear_velocity=1.0)),
+         "needs `linear_acceleration`"),
     ],
 )
 def test_bad_input(call, fragment):

@@ -80,7 +80,7 @@ class TimedPosePath:
         """Poses and their derivatives at times ``t`` (s, scalar or 1-D)."""
         times, _ = as_times("t", t)
         k = self.time_scale
-        st: Samples = self.timing.sample(np.clip(times, 0.0, self.duration) / k)
+        st: JointSamples = self.timing.sample(np.clip(times, 0.0, self.duration) / k)
         s, sd, sdd, sddd = st.q[:, 0], st.qd[:, 0] / k, st.qdd[:, 0] / k**2, st.qddd[:, 0] / k**3
         p, dp, ddp = self.path.derivatives(s)
         dddp = self.path.third_derivative(s)
@@ -154,6 +154,10 @@ def plan_pose_trajectory(
     """
     if not isinstance(limits, CartesianLimits):
         raise InvalidInput(f"`limits` must be a CartesianLimits, got {type(limits).__name__}")
+    if limits.linear_acceleration is None:
+        raise InvalidInput("timing a tool motion needs `linear_acceleration` in the CartesianLimits")
+    if (limits.angular_velocity is None) != (limits.angular_acceleration is None):
+        raise InvalidInput("give both `angular_velocity` and `angular_acceleration`, or neither")
     v0 = as_scalar("v0", v0)
     v1 = as_scalar("v1", v1)
     if law is None:

@@ -145,11 +145,13 @@ class UserConstraint(Constraint):
 
 
 def tcp_constraints(limits: Any) -> tuple[Constraint, ...]:
-    """The tool constraints of a :class:`~motionstack.limits.CartesianLimits` (speed, acceleration,
-    and the angular pair when given)."""
-    out: list[Constraint] = [TcpConstraint("TCP speed", limits.linear_velocity),
-                             TcpConstraint("TCP acceleration", limits.linear_acceleration)]
+    """The tool constraints of a :class:`~motionstack.limits.CartesianLimits` (speed, and the
+    acceleration and angular bounds that are given)."""
+    out: list[Constraint] = [TcpConstraint("TCP speed", limits.linear_velocity)]
+    if limits.linear_acceleration is not None:
+        out.append(TcpConstraint("TCP acceleration", limits.linear_acceleration))
     if limits.angular_velocity is not None:
         out.append(TcpConstraint("TCP angular speed", limits.angular_velocity))
+    if limits.angular_acceleration is not None:
         out.append(TcpConstraint("TCP angular acceleration", limits.angular_acceleration))
     return tuple(out)
