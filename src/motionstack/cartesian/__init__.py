@@ -27,7 +27,14 @@ from .paths import (
     Stationary,
     polyline,
 )
-from .pose_trajectory import POSE_DOF, PoseSamples, PoseTrajectory, TimeScaledPose, TimeWarp, TimeWarpedPose
+from .pose_trajectory import (
+    POSE_DOF,
+    PoseSamples,
+    PoseTrajectory,
+    TimeScaledPose,
+    TimeWarp,
+    TimeWarpedPose,
+)
 from .ruled import (
     AREA_FORMS,
     BaseCurve,

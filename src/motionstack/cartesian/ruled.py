@@ -30,11 +30,13 @@ from scipy.integrate import quad
 from scipy.spatial.transform import Rotation, Slerp
 
 from ..errors import InvalidInput
+from ..spatial import rotations_between
 from ..validation import FloatArray, as_float_array, as_positive_scalar, as_times, check_choice
 from .paths import Path
 from .pose_trajectory import POSE_DOF, PoseSamples, PoseTrajectory
 
-__all__ = ["AREA_FORMS", "BaseCurve", "PoseRuledSurface", "RuledPoseTrajectory", "SurfaceArea", "as_base_curve"]
+__all__ = ["AREA_FORMS", "BaseCurve", "PoseRuledSurface", "RuledPoseTrajectory", "SurfaceArea", "as_base_curve",
+           "sqrt_quadratic_integral"]
 
 AREA_FORMS = ("geometric", "source")
 _GL_X, _GL_W = np.polynomial.legendre.leggauss(24)
@@ -119,7 +121,7 @@ class SurfaceArea:
         return self.value
 
 
-def _sqrt_quadratic_integral(alpha: FloatArray, beta: FloatArray, gamma: FloatArray) -> FloatArray:
+def sqrt_quadratic_integral(alpha: FloatArray, beta: FloatArray, gamma: FloatArray) -> FloatArray:
     """``∫₀¹ √(α + 2βλ + γλ²) dλ`` with α, γ ≥ 0 and β² ≤ αγ (the norm of a + λb), vectorised.
 
     Closed form (a shifted ``u√(u² + δ)`` antiderivative) where γ is not negligible;
@@ -259,7 +261,7 @@ class PoseRuledSurface:
         check_choice("form", form, AREA_FORMS)
         times, scalar = self._t(t)
         a, b, scale, _ = self._coefficients(times, form)
-        val = scale * _sqrt_quadratic_integral(np.einsum("ij,ij->i", a, a), np.einsum("ij,ij->i", a, b),
+        val = scale * sqrt_quadratic_integral(np.einsum("ij,ij->i", a, a), np.einsum("ij,ij->i", a, b),
                                                 np.einsum("ij,ij->i", b, b))
         return float(val[0]) if scalar else val
 
@@ -316,25 +318,6 @@ class PoseRuledSurface:
 
     def __repr__(self) -> str:
         return f"PoseRuledSurface(domain=[{self.domain[0]:.6g}, {self.domain[1]:.6g}])"
-
-
-def _align(u: FloatArray, v: FloatArray) -> FloatArray:
-    """Smallest rotations taking unit vectors u onto unit vectors v, shape (N, 3, 3)."""
-    w = np.cross(u, v)
-    c = np.einsum("ij,ij->i", u, v)
-    K = np.zeros((u.shape[0], 3, 3))
-    K[:, 0, 1], K[:, 0, 2], K[:, 1, 2] = -w[:, 2], w[:, 1], -w[:, 0]
-    K[:, 1, 0], K[:, 2, 0], K[:, 2, 1] = w[:, 2], -w[:, 1], w[:, 0]
-    with np.errstate(divide="ignore", invalid="ignore"):
-        f = np.where(c > -1 + 1e-12, 1.0 / (1.0 + c), 0.0)
-    R = np.eye(3)[None] + K + (K @ K) * f[:, None, None]
-    flip = c <= -1 + 1e-12           # opposite vectors: half a turn about any perpendicular
-    if np.any(flip):
-        ref = np.where(np.abs(u[flip, :1]) < 0.9, np.array([1.0, 0.0, 0.0]), np.array([0.0, 1.0, 0.0]))
-        ax = np.cross(u[flip], ref)
-        ax /= np.linalg.norm(ax, axis=1, keepdims=True)
-        R[flip] = 2 * ax[:, :, None] * ax[:, None, :] - np.eye(3)[None]
-    return R
 
 
 class RuledPoseTrajectory:
@@ -406,7 +389,7 @@ class RuledPoseTrajectory:
             R_ref = np.broadcast_to(self._refs.as_matrix(), (u.shape[0], 3, 3))
         else:
             R_ref = self._slerp(np.clip(u, *self._ref_range)).as_matrix()
-        return _align(R_ref[:, :, 2], phi / n) @ R_ref
+        return rotations_between(R_ref[:, :, 2], phi / n) @ R_ref
 
     def sample(self, t: ArrayLike) -> PoseSamples:
         """Poses at times ``t`` (s, scalar or 1-D); see the class notes for ω and α."""

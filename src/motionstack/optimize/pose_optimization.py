@@ -29,10 +29,10 @@ from scipy.integrate import quad
 from scipy.spatial.transform import Rotation, Slerp
 
 from ..cartesian import PoseRuledSurface
-from ..cartesian.ruled import _align, _sqrt_quadratic_integral
+from ..cartesian.ruled import sqrt_quadratic_integral
 from ..errors import InvalidInput
 from ..robot import Robot
-from ..spatial import as_pose
+from ..spatial import as_pose, rotations_between
 from ..validation import FloatArray, as_positive_scalar, check_choice
 from .curves import CurveBasis, KnotInterpolation, LinearCurve
 from .indices import joint_range_margin
@@ -90,7 +90,7 @@ class PoseProblem:
     def poses(self, P: FloatArray, phi: FloatArray, R_ref: FloatArray) -> FloatArray:
         n = np.linalg.norm(phi, axis=1, keepdims=True)
         T = np.tile(np.eye(4), (P.shape[0], 1, 1))
-        T[:, :3, :3] = _align(R_ref[:, :, 2], phi / np.maximum(n, 1e-12)) @ R_ref
+        T[:, :3, :3] = rotations_between(R_ref[:, :, 2], phi / np.maximum(n, 1e-12)) @ R_ref
         T[:, :3, 3] = P
         return T
 
@@ -137,7 +137,7 @@ class PoseProblem:
                 a, b, scale = np.cross(Pd, phi), np.cross(phid, phi), 1.0
             else:
                 a, b, scale = Pd, phid, np.linalg.norm(phi, axis=1)
-            dA = scale * _sqrt_quadratic_integral(np.einsum("ij,ij->i", a, a), np.einsum("ij,ij->i", a, b),
+            dA = scale * sqrt_quadratic_integral(np.einsum("ij,ij->i", a, a), np.einsum("ij,ij->i", a, b),
                                                   np.einsum("ij,ij->i", b, b))
             return dA / ev["W"] if self.objective == "surface" else dA
         speed = np.linalg.norm(Pd, axis=1)

@@ -48,7 +48,16 @@ from .position import (
     position_to_mm_deg,
     position_to_pose,
 )
-from .rotation import as_rotation, orthonormalize, rotation_angle, rotx, roty, rotz, skew
+from .rotation import (
+    as_rotation,
+    orthonormalize,
+    rotation_angle,
+    rotations_between,
+    rotx,
+    roty,
+    rotz,
+    skew,
+)
 
 __all__ = [
     "BRANCH_CUT_TOL",
@@ -79,6 +88,7 @@ __all__ = [
     "quaternion_to_matrix",
     "relative_axis_angle",
     "rotation_angle",
+    "rotations_between",
     "rotvec_to_matrix",
     "rotx",
     "roty",

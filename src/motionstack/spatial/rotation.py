@@ -17,6 +17,7 @@ __all__ = [
     "as_rotation",
     "orthonormalize",
     "rotation_angle",
+    "rotations_between",
     "rotx",
     "roty",
     "rotz",
@@ -130,3 +131,34 @@ def rotation_angle(R_a: ArrayLike, R_b: ArrayLike | None = None) -> FloatArray:
     )
     sin = np.linalg.norm(w, axis=-1) / 2.0
     return np.arctan2(sin, cos)
+
+
+def rotations_between(u: FloatArray, v: FloatArray) -> FloatArray:
+    """Smallest rotations taking unit vectors ``u`` onto unit vectors ``v``, shape (N, 3, 3).
+
+    ``u`` and ``v`` have shape (N, 3) and unit rows (not checked: a kernel for callers that
+    normalised them). Rodrigues' formula about ``u × v``; opposite vectors get half a turn
+    about a perpendicular axis.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> R = rotations_between(np.array([[0.0, 0.0, 1.0]]), np.array([[1.0, 0.0, 0.0]]))
+    >>> (R[0] @ [0.0, 0.0, 1.0]).round(12).tolist()
+    [1.0, 0.0, 0.0]
+    """
+    w = np.cross(u, v)
+    c = np.einsum("ij,ij->i", u, v)
+    K = np.zeros((u.shape[0], 3, 3))
+    K[:, 0, 1], K[:, 0, 2], K[:, 1, 2] = -w[:, 2], w[:, 1], -w[:, 0]
+    K[:, 1, 0], K[:, 2, 0], K[:, 2, 1] = w[:, 2], -w[:, 1], w[:, 0]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        f = np.where(c > -1 + 1e-12, 1.0 / (1.0 + c), 0.0)
+    R = np.eye(3)[None] + K + (K @ K) * f[:, None, None]
+    flip = c <= -1 + 1e-12           # opposite vectors: half a turn about any perpendicular
+    if np.any(flip):
+        ref = np.where(np.abs(u[flip, :1]) < 0.9, np.array([1.0, 0.0, 0.0]), np.array([0.0, 1.0, 0.0]))
+        ax = np.cross(u[flip], ref)
+        ax /= np.linalg.norm(ax, axis=1, keepdims=True)
+        R[flip] = 2 * ax[:, :, None] * ax[:, None, :] - np.eye(3)[None]
+    return R
