@@ -66,6 +66,7 @@ nav:
   - Getting started: getting-started.md
   - User guide:
       - Units, angles and conventions: guide/conventions.md
+      - The API contract: guide/api-contract.md
       - Point-to-point motion: guide/point-to-point.md
       - Multi-point trajectories: guide/multi-point.md
       - Robots, kinematics, IK, dynamics: guide/robots.md

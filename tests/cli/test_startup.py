@@ -26,7 +26,7 @@ import motionstack.cli
 from motionstack.cli import app, main
 from motionstack.cli.registry import COMMANDS
 
-HEAVY = ("pinocchio", "numba", "scipy", "matplotlib", "plotly", "ray")
+HEAVY = ("pinocchio", "numba", "scipy", "matplotlib", "plotly", "ray", "lark")
 
 _CHILD = """
 import io, json, sys
@@ -152,11 +152,11 @@ def test_no_arguments_prints_the_help_once(capsys):
 def test_the_models_assumed_limits_warning_is_one_short_line(capsys, tmp_path):
     """arm7 has no acceleration/jerk limits: one line naming them and `--limits`; none once they are given."""
     from motionstack.errors import AssumedLimitsWarning
-    from motionstack.robot import load
+    from motionstack.robot import load_robot
 
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        load("arm7")
+        load_robot("arm7")
     assert any(issubclass(w.category, AssumedLimitsWarning) for w in caught)  # the warning the CLI replaces
     with pytest.raises(SystemExit) as exc:
         main(["fk", "--robot", "arm7", "--q", "0,0,0,0,0,0,0"])
