@@ -8,7 +8,7 @@ import dataclasses
 import numpy as np
 import pytest
 
-from motionstack import InvalidInput, JointLimits, LimitViolation, JointSamples
+from motionstack import InvalidInput, JointLimits, JointSamples, LimitViolation
 from motionstack.limits import (
     JointDerivativeConstraint,
     check_samples,
@@ -149,7 +149,7 @@ def test_derivative_constraint_extrema_and_path_form_per_side():
     np.testing.assert_allclose(c.ratio_of_extrema([-0.5, -1.0], [2.0, 0.5]), [1.0, 1.0])
     np.testing.assert_allclose(c.ratio_of_extrema([0.2, -2.0], [1.0, -0.5]), [0.5, 2.0])  # one-signed ranges
     np.testing.assert_allclose(c.ratio_of_peaks([2.0, 1.0]), [2.0, 1.0])  # sign unknown: the smaller magnitude
-    v = c.violation_of_extrema([-1.2, 0.0], [1.0, 0.5], [0.3, 0.0], [0.1, 0.0])
+    v = c.violation_of_extrema([-1.2, 0.0], [1.0, 0.5], t_low=[0.3, 0.0], t_high=[0.1, 0.0])
     assert (v.joint, v.side, v.value, v.limit, v.time) == (1, "min", -1.2, -1.0, 0.3)
     assert c.violation_of_extrema([-1.0, -1.0], [2.0, 1.0]) is None
     geometry = type("G", (), {"dq": np.array([[1.0, -1.0], [-2.0, 0.5]]), "ddq": np.zeros((2, 2))})()
@@ -166,10 +166,10 @@ def test_derivative_constraint_extrema_and_path_form_per_side():
 
 def test_robot_with_limits_takes_signed_bounds():
     from motionstack import LimitWarning
-    from motionstack.robot import load
+    from motionstack.robot import load_robot
 
     with pytest.warns(LimitWarning):
-        r = load("arm7")  # acceleration and jerk assumed
+        r = load_robot("arm7")  # acceleration and jerk assumed
     assert set(r.assumed_limits) == {"acceleration", "jerk"}
     asym = r.with_limits(JointLimits(acceleration_min=[-2.0] * 7, acceleration_max=[6.0] * 7))
     assert asym.limits.acceleration_min.tolist() == [-2.0] * 7 and asym.limits.acceleration.tolist() == [2.0] * 7

@@ -5,7 +5,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from motionstack import InvalidInput, JointLimits, LimitViolation, JointSamples
+from motionstack import InvalidInput, JointLimits, JointSamples, LimitViolation
 from motionstack.limits import (
     CartesianLimits,
     JointDerivativeConstraint,
@@ -82,9 +82,10 @@ def test_position_ratio_and_exact_extrema():
     ev = c.evaluate(JointSamples(t, q, z, z, z))
     np.testing.assert_allclose(ev.peak_fraction, [1.25, 2.0 / 3.0], rtol=RTOL)  # 1 + 0.5/2 outside; 1 − 1/3 inside
     assert ev.time_scale == np.inf                                 # a stretch cannot move the path
-    v = c.violation_of_extrema(np.array([-1.2, 0.5]), np.array([0.5, 2.0]), np.array([0.3, 0.0]), np.array([0.0, 0.0]))
+    v = c.violation_of_extrema(np.array([-1.2, 0.5]), np.array([0.5, 2.0]), t_low=np.array([0.3, 0.0]),
+                               t_high=np.array([0.0, 0.0]))
     assert v.describe() == "joint 1 position -1.2 is below its minimum -1 at t = 0.3 s"
-    assert c.violation_of_extrema(np.array([-1.0, 0.0]), np.array([1.0, 3.0]), np.zeros(2), np.zeros(2)) is None
+    assert c.violation_of_extrema(np.array([-1.0, 0.0]), np.array([1.0, 3.0]), t_low=np.zeros(2), t_high=np.zeros(2)) is None
 
 
 def test_peaks_without_times():

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from motionstack import InvalidInput, JointLimits, LimitViolation, MotionError, JointSamples
+from motionstack import InvalidInput, JointLimits, JointSamples, LimitViolation, MotionError
 from motionstack.limits import check_samples, find_violations
 
 

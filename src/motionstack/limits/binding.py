@@ -29,13 +29,19 @@ class Binding:
     --------
     >>> Binding("velocity", 2, 1.0).describe()
     'joint 2 velocity (100 % of its limit)'
+    >>> Binding("TCP speed", None, 0.5).label
+    'TCP speed'
     """
 
     quantity: str
     joint: int | None
     fraction: float = 1.0
 
+    @property
+    def label(self) -> str:
+        """What binds, without the fraction: ``"joint 2 velocity"`` or ``"TCP speed"``."""
+        return f"joint {self.joint} {self.quantity}" if self.joint is not None else self.quantity
+
     def describe(self) -> str:
         """One phrase: ``"joint 2 velocity (100 % of its limit)"``."""
-        who = f"joint {self.joint} {self.quantity}" if self.joint is not None else self.quantity
-        return f"{who} ({100.0 * self.fraction:.3g} % of its limit)"
+        return f"{self.label} ({100.0 * self.fraction:.3g} % of its limit)"

@@ -9,10 +9,10 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 from typing import Any
 
-from ..errors import LimitViolation
-from ..validation import FloatArray
 import numpy as np
 
+from ..errors import LimitViolation
+from ..validation import FloatArray
 from .binding import Binding
 from .constraint import LIMIT_RTOL, Constraint, Evaluation, Violation
 

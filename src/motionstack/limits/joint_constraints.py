@@ -101,7 +101,7 @@ class JointDerivativeConstraint(Constraint):
     def scale_for_ratio(self, ratio: float) -> float:
         return max(1.0, float(ratio) ** (1.0 / self.order))
 
-    def violation_of_peaks(self, peaks: ArrayLike, times: ArrayLike | None = None, *,
+    def violation_of_peaks(self, peaks: ArrayLike, *, times: ArrayLike | None = None,
                            rtol: float = LIMIT_RTOL) -> Violation | None:
         """The worst joint whose exact peak ``|q⁽ᵏ⁾|`` (shape (dof,), at ``times``) exceeds its limit.
 
@@ -118,8 +118,8 @@ class JointDerivativeConstraint(Constraint):
         return Violation(self.quantity, j + 1, t, float(peaks[j]), bound, _derivative_unit(self.order, self.units, j),
                          t)
 
-    def violation_of_extrema(self, low: ArrayLike, high: ArrayLike, t_low: ArrayLike | None = None,
-                             t_high: ArrayLike | None = None, *, rtol: float = LIMIT_RTOL) -> Violation | None:
+    def violation_of_extrema(self, low: ArrayLike, high: ArrayLike, *, t_low: ArrayLike | None = None,
+                             t_high: ArrayLike | None = None, rtol: float = LIMIT_RTOL) -> Violation | None:
         """The worst joint whose exact extrema (signed ``low``/``high`` of ``q⁽ᵏ⁾``, shape (dof,),
         attained at ``t_low``/``t_high``, s) leave ``[lower, limit]``; a signed bound names the side."""
         low, high = np.asarray(low, dtype=float), np.asarray(high, dtype=float)
@@ -215,7 +215,7 @@ class JointPositionConstraint(Constraint):
             e = np.maximum(e, self.position_min - np.asarray(low))
         return 1.0 + e / self._span
 
-    def violation_of_extrema(self, low: ArrayLike, high: ArrayLike, t_low: ArrayLike, t_high: ArrayLike, *,
+    def violation_of_extrema(self, low: ArrayLike, high: ArrayLike, *, t_low: ArrayLike, t_high: ArrayLike,
                              rtol: float = LIMIT_RTOL) -> Violation | None:
         """The worst joint whose exact lowest/highest positions (shape (dof,) each) leave the range."""
         low, high = np.asarray(low, dtype=float), np.asarray(high, dtype=float)

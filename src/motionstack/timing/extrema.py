@@ -153,10 +153,10 @@ def verify_limits(
     for c in joint_constraints(limits):
         if isinstance(c, JointPositionConstraint):
             ext = extrema(pp, 0)
-            v = c.violation_of_extrema(ext.low, ext.high, ext.t_low, ext.t_high, rtol=rtol)
+            v = c.violation_of_extrema(ext.low, ext.high, t_low=ext.t_low, t_high=ext.t_high, rtol=rtol)
         else:
             ext = extrema(pp, c.order)
-            v = c.violation_of_extrema(ext.low, ext.high, ext.t_low, ext.t_high, rtol=rtol)
+            v = c.violation_of_extrema(ext.low, ext.high, t_low=ext.t_low, t_high=ext.t_high, rtol=rtol)
         if v is not None:
             problems.append(v.describe() + _segment_of(v.time, knot_times))
     if problems:
