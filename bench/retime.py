@@ -110,7 +110,7 @@ def main() -> None:
                             constraint.JointTorqueConstraint(inv_dyn, np.c_[-tlim, tlim], np.zeros(6))]
 
             def ours(verify=True, cs=cs, lim=lim, N=N):
-                return time_optimal(cs, lim, robot, grid=N, verify_dt=1e-3 if verify else 0.1)
+                return time_optimal(cs, lim, robot=robot, grid=N, verify_period=1e-3 if verify else 0.1)
 
             def theirs(tp_cons=tp_cons, tp_path=tp_path, N=N):
                 inst = algo.TOPPRA(tp_cons(), tp_path, gridpoints=np.linspace(0, 1, N + 1),

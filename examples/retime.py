@@ -22,11 +22,11 @@ from motionstack.dynamics import (
     scale_variable,
     time_optimal,
 )
-from motionstack.robot import load
+from motionstack.robot import load_robot
 
 
 def main() -> None:
-    ur5 = load("ur5")
+    ur5 = load_robot("ur5")
     waypoints = np.array([[0.0, -1.2, 1.0, 0.0, 0.5, 0.0],
                           [0.6, -0.9, 1.4, -0.4, 0.8, 0.3],
                           [1.2, -1.4, 0.6, 0.2, 0.2, 0.8],
@@ -36,17 +36,20 @@ def main() -> None:
     torque = ur5.limits.torque * 0.4
 
     nominal = identity_timing(JointPath(path))                           # t = s: 2 s, too fast somewhere
-    uni = scale_uniform(nominal, ur5, torque=torque)
-    var = scale_variable(nominal, ur5, torque=torque)
-    opt = time_optimal(path, JointLimits(torque=torque), ur5, grid=1000)
+    uni = scale_uniform(ur5, nominal, torque=torque)
+    var = scale_variable(ur5, nominal, torque=torque)
+    opt = time_optimal(path, JointLimits(torque=torque), robot=ur5, grid=1000)
     print(f"torque limits only, nominal 2 s: uniform scaling k = {uni.k:.4f} → {uni.duration:.4f} s; "
           f"variable scaling → {var.duration:.4f} s (slowed on {100 * var.slowed.mean():.0f} % of the motion); "
           f"time-optimal → {opt.duration:.4f} s")
 
     limits = JointLimits(velocity=ur5.limits.velocity, acceleration=ur5.limits.acceleration, torque=torque)
-    res = time_optimal(path, limits, ur5, grid=1000)
-    runs = [(name, res.binding.count(name) / len(res.binding)) for name in dict.fromkeys(res.binding)]
-    print(f"time-optimal (velocity, acceleration, torque): {res.duration:.4f} s, worst ratio to a limit "
+    res = time_optimal(path, limits, robot=ur5, grid=1000)
+    share: dict[str, float] = {}                                          # fraction of the path each limit binds on
+    for span in res.binding_spans:
+        share[span.binding.label] = share.get(span.binding.label, 0.0) + (span.s1 - span.s0) / (res.s[-1] - res.s[0])
+    runs = list(share.items())
+    print(f"time-optimal (velocity, acceleration, torque): {res.duration:.4f} s, largest fraction of a limit "
           f"{res.report.worst:.6f} at 1 ms samples; binding: "
           + ", ".join(f"{n} {100 * share:.0f} %" for n, share in sorted(runs, key=lambda r: -r[1])[:4]))
 

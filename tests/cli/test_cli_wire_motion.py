@@ -12,7 +12,7 @@ from motionstack.dynamics import time_optimal
 from motionstack.io import load_scene, read_samples
 from motionstack.limits import JointLimits
 from motionstack.plan import time_path
-from motionstack.robot import load
+from motionstack.robot import load_robot
 
 SCENES = Path(__file__).resolve().parents[2] / "examples" / "scenes"
 MOVE = ["move", "--robot", "puma560", "--from", "515.84,-99.05,834.7,-158.46,34.84,179.83",
@@ -54,11 +54,11 @@ def test_retime_out_reads_back_to_the_time_optimal_motion(capsys, tmp_path, wayp
     assert code == 0, err
     doc = strict(out)
     assert doc["units"]["duration"] == "s" and doc["samples_written"] == len(read_samples(path))
-    ur5 = load("ur5")
+    ur5 = load_robot("ur5")
     q = np.loadtxt(waypoints, delimiter=",", skiprows=1)
     ref = time_optimal(CubicSpline(np.linspace(0, 1, 3), q),              # not-a-knot through the waypoints
                        JointLimits(velocity=[2.0] * 6, acceleration=[8.0] * 6, jerk=ur5.limits.jerk,
-                                   torque=ur5.limits.torque), ur5, grid=100)
+                                   torque=ur5.limits.torque), robot=ur5, grid=100)
     assert doc["duration"] == pytest.approx(ref.duration, rel=1e-12)
     table = read_samples(path)
     assert ext == "csv" or table.joint_names == tuple(ur5.joint_names)    # a CSV header carries no names
@@ -151,7 +151,7 @@ def test_plan_limits_file_times_the_path(capsys, tmp_path):
     code, out, err = run(capsys, *PLAN, "--limits", limits, "--json")
     assert code == 0, err
     doc = strict(out)
-    ur5 = load("ur5")
+    ur5 = load_robot("ur5")
     slow = ur5.limits.broadcast(6)
     from motionstack.limits import JointLimits as JL
 
@@ -165,7 +165,7 @@ def test_plan_robot_options(capsys, tmp_path):
     code, out, err = run(capsys, *PLAN, "--robot", "puma560", "--json")
     assert code == 0, err
     doc = strict(out)
-    ref = time_path(np.array(doc["waypoints"]), robot=load("puma560"))
+    ref = time_path(np.array(doc["waypoints"]), robot=load_robot("puma560"))
     assert doc["duration"] == pytest.approx(ref.duration, rel=1e-12)
     line = fails_before_work(capsys, *PLAN, "--robot", "scara")
     assert "4 joints" in line and "6" in line

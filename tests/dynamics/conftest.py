@@ -2,9 +2,9 @@
 
 import pytest
 
-from motionstack.robot import load
+from motionstack.robot import load_robot
 
 
 @pytest.fixture(scope="session")
 def ur5():
-    return load("ur5")
+    return load_robot("ur5")

@@ -8,7 +8,7 @@ from scipy.spatial.transform import Rotation
 from motionstack import InvalidInput, LimitViolation
 from motionstack.dynamics import JointPath, identity_timing, scale_uniform, scale_variable
 from motionstack.limits import JointTorqueConstraint, evaluate
-from motionstack.robot import load
+from motionstack.robot import load_robot
 
 
 def _fast_two_joint_motion():
@@ -19,20 +19,20 @@ def _fast_two_joint_motion():
 
 @pytest.fixture(scope="module")
 def horizontal():
-    return load("planar2r")            # moves in the horizontal plane: g(q) = 0
+    return load_robot("planar2r")            # moves in the horizontal plane: g(q) = 0
 
 
 @pytest.fixture(scope="module")
 def vertical():
     T = np.eye(4)
     T[:3, :3] = Rotation.from_euler("x", 90, degrees=True).as_matrix()
-    return load("planar2r").with_base(T)   # the same arm in a vertical plane
+    return load_robot("planar2r").with_base(T)   # the same arm in a vertical plane
 
 
 def test_seed_rule_without_gravity(horizontal):
     """k² = max(1, max|τ₁|/U₁, max|τ₂|/U₂), and after scaling one torque touches its limit."""
     traj = _fast_two_joint_motion()
-    res = scale_uniform(traj, horizontal)
+    res = scale_uniform(horizontal, traj)
     U = horizontal.limits.torque
     assert np.allclose(res.gravity, 0.0)
     k2 = max(1.0, *(np.max(np.abs(res.tau), axis=0) / U))
@@ -44,13 +44,16 @@ def test_seed_rule_without_gravity(horizontal):
     smp = res.trajectory.sample(res.t * res.k)
     np.testing.assert_allclose(horizontal.inverse_dynamics(smp.q, smp.qd, smp.qdd), scaled, rtol=1e-9, atol=1e-9)
     assert res.report.worst == pytest.approx(1.0, rel=1e-9)
-    assert res.duration == pytest.approx(res.k * traj.duration)
+    assert res.report.binding.quantity == "torque" and res.report.binding.fraction == pytest.approx(1.0, rel=1e-9)
+    assert res.duration == pytest.approx(res.k * traj.duration) and res.warnings == ()
+    # the result is the scaled trajectory: it samples as its `trajectory`
+    np.testing.assert_array_equal(res.sample(res.t * res.k).qdd, smp.qdd)
 
 
 def test_gravity_aware_rule(vertical):
     """With gravity: the smallest k with |g + (τ − g)/k²| ≤ U; the gravity-blind rule would fail."""
     traj = _fast_two_joint_motion()
-    res = scale_uniform(traj, vertical)
+    res = scale_uniform(vertical, traj)
     U = vertical.limits.torque
     assert np.max(np.abs(res.gravity)) > 1.0
     scaled = res.scaled_torques()
@@ -69,15 +72,17 @@ def test_gravity_aware_rule(vertical):
 def test_gravity_alone_over_the_limit(vertical):
     traj = _fast_two_joint_motion()
     with pytest.raises(LimitViolation, match=r"gravity torque of joint 1 .* at or above its limit"):
-        scale_uniform(traj, vertical, torque=[1.0, 20.0])
+        scale_uniform(vertical, traj, torque=[1.0, 20.0])
 
 
 def test_variable_scaling_slows_only_where_needed(horizontal, vertical):
     traj = _fast_two_joint_motion()
     for robot in (horizontal, vertical):
-        uni = scale_uniform(traj, robot)
-        var = scale_variable(traj, robot)
+        uni = scale_uniform(robot, traj)
+        var = scale_variable(robot, traj)
         assert traj.duration < var.duration < uni.duration
+        assert var.duration == var.trajectory.duration and var.warnings == ()
+        assert var.report.worst <= 1.0 + 1e-9 and var.timing.binding_spans[0].binding.quantity == "torque"
         assert 0.0 < var.slowed.mean() < 1.0
         # the identity where nothing saturates: ṡ = 1 on the unslowed intervals
         sd = var.sd
@@ -100,14 +105,21 @@ def test_variable_scaling_slows_only_where_needed(horizontal, vertical):
 
 def test_feasible_motion_is_left_alone(horizontal):
     slow = identity_timing(JointPath(CubicSpline([0.0, 3.0], [[0.0, 0.0], [0.5, 0.2]], bc_type="clamped")))
-    assert scale_uniform(slow, horizontal).k == 1.0
-    var = scale_variable(slow, horizontal)
-    assert var.duration == pytest.approx(3.0, rel=1e-12) and not var.slowed.any()
+    uni = scale_uniform(horizontal, slow)
+    assert uni.k == 1.0 and uni.trajectory is slow and uni.duration == 3.0        # returned unchanged, and said so
+    assert uni.warnings and "no scaling needed" in uni.warnings[0] and "returned unchanged" in uni.warnings[0]
+    assert uni.report.worst < 1.0
+    var = scale_variable(horizontal, slow)
+    assert var.trajectory is slow and var.duration == 3.0 and not var.slowed.any()
+    assert var.warnings and "no slowing needed" in var.warnings[0]
+    assert var.report.worst < 1.0 and var.original_duration == 3.0
 
 
 def test_scaling_needs_dynamics():
     traj = identity_timing(JointPath(CubicSpline([0.0, 1.0], [[0.0] * 4, [0.1] * 4])))
     with pytest.raises(InvalidInput):
-        scale_uniform(traj, load("scara"))
+        scale_uniform(load_robot("scara"), traj)
     with pytest.raises(InvalidInput, match="Trajectory"):
-        scale_uniform("x", load("planar2r"))
+        scale_uniform(load_robot("planar2r"), "x")
+    with pytest.raises(InvalidInput, match=r"`period` must be in \(0, 0.1\] s"):
+        scale_uniform(load_robot("planar2r"), traj, period=0.0)

@@ -13,7 +13,7 @@ def test_torque_identity_matches_inverse_dynamics(ur5):
     """τ = a s̈ + b ṡ² + c equals RNEA at q̇ = q'ṡ, q̈ = q's̈ + q''ṡ² for random (ṡ, s̈)."""
     path = JointPath(waypoint_spline(1))
     s = np.linspace(0.0, 1.0, 37)
-    pd = path_dynamics(path, ur5, s)
+    pd = path_dynamics(ur5, path, s)
     rng = np.random.default_rng(2)
     sd, sdd = rng.uniform(0.0, 2.0, 37), rng.uniform(-3.0, 3.0, 37)
     q, dq, ddq, _ = path.derivatives(s)
@@ -33,7 +33,7 @@ def test_torque_path_form_equals_path_dynamics(ur5):
     path = JointPath(waypoint_spline(3))
     s = np.linspace(0.0, 1.0, 11)
     form = JointTorqueConstraint(ur5, ur5.limits.torque).path_form(path.geometry(s))
-    pd = path_dynamics(path, ur5, s)
+    pd = path_dynamics(ur5, path, s)
     for name in ("a", "b", "c"):
         np.testing.assert_allclose(getattr(form, name), getattr(pd, name), rtol=1e-12, atol=1e-12)
     np.testing.assert_array_equal(form.upper[0], ur5.limits.torque)
@@ -42,7 +42,7 @@ def test_torque_path_form_equals_path_dynamics(ur5):
 def test_kinematic_path_forms_reproduce_the_joint_derivatives(ur5):
     path = JointPath(waypoint_spline(4))
     s = np.linspace(0.0, 1.0, 9)
-    geo = path.geometry(s, ur5, tcp=True)
+    geo = path.geometry(s, robot=ur5, tcp=True)
     sd, sdd, sddd = 1.3, -0.4, 2.0
     q, dq, ddq, dddq = geo.q, geo.dq, geo.ddq, geo.dddq
     qd, qdd = dq * sd, dq * sdd + ddq * sd ** 2
@@ -67,9 +67,9 @@ def test_tcp_acceleration_has_no_linear_path_form():
 
 def test_path_dynamics_rejects_bad_grid(ur5):
     with pytest.raises(InvalidInput, match="range"):
-        path_dynamics(waypoint_spline(0), ur5, [0.0, 2.0])
+        path_dynamics(ur5, waypoint_spline(0), [0.0, 2.0])
     with pytest.raises(InvalidInput, match="path"):
-        path_dynamics("not a path", ur5, [0.0])
+        path_dynamics(ur5, "not a path", [0.0])
 
 
 def test_trajectory_and_ppoly_paths_agree():

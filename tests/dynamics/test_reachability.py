@@ -1,6 +1,7 @@
 """The compiled reachability kernels against their numpy references and a closed-form case."""
 
 import numpy as np
+import pytest
 from scipy.interpolate import CubicSpline
 
 from motionstack import JointLimits
@@ -49,7 +50,11 @@ def test_straight_line_is_the_trapezoid():
     res = time_optimal(path, JointLimits(velocity=[v], acceleration=[a]), grid=1000)
     exact = D / v + v / a
     assert exact <= res.duration <= exact * (1 + 2e-3)
-    assert res.binding[0] == "joint 1 acceleration" and res.binding[len(res.binding) // 2] == "joint 1 velocity"
+    # accelerate, coast, brake: the acceleration binds on the first and last v²/(2a)/D = 1/16 of s
+    assert [sp.binding.label for sp in res.binding_spans] == ["joint 1 acceleration", "joint 1 velocity",
+                                                               "joint 1 acceleration"]
+    assert res.binding_spans[0].s1 == pytest.approx(v * v / (2 * a) / D, abs=2e-3)
+    assert res.binding_spans[2].s0 == pytest.approx(1 - v * v / (2 * a) / D, abs=2e-3)
     # the grid solution is conservative and converges
     coarse = time_optimal(path, JointLimits(velocity=[v], acceleration=[a]), grid=100).duration
     assert coarse >= res.duration >= exact

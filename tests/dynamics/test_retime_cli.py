@@ -24,10 +24,10 @@ def test_retime_json_plot_and_csv(tmp_path):
     assert png.stat().st_size > 10_000
     table = np.loadtxt(out, delimiter=",", skiprows=1)
     assert table.shape[1] == 1 + 18 + 6 and abs(table[-1, 0] - data["duration"]) < 1e-9   # t, q, q̇, q̈, TCP x…C
-    from motionstack.robot import load
+    from motionstack.robot import load_robot
     from motionstack.spatial import pose_to_position
 
-    np.testing.assert_allclose(table[:, 19:22], pose_to_position(load("ur5").fk(table[:, 1:7]))[:, :3], atol=1e-9)
+    np.testing.assert_allclose(table[:, 19:22], pose_to_position(load_robot("ur5").fk(table[:, 1:7]))[:, :3], atol=1e-9)
     assert np.abs(table[:, 7:13]).max() <= 2.0 * (1 + 1e-9)          # the --vmax holds at every 1 ms sample
     np.testing.assert_allclose(table[-1, 1:7], [1.2, -1, 1.2, 0.8, 0, 0.5], atol=1e-12)
 

@@ -5,7 +5,7 @@ import pytest
 from dyn_paths import UR5_A, UR5_V, waypoint_spline
 from scipy.interpolate import CubicSpline
 
-from motionstack import InvalidInput, JointLimits, LimitViolation
+from motionstack import InvalidInput, JointLimits, LimitViolation, Trajectory
 from motionstack.dynamics import scale_uniform, time_optimal
 from motionstack.dynamics.path import JointPath
 from motionstack.dynamics.retimed import identity_timing
@@ -50,8 +50,16 @@ def test_velocity_acceleration_against_toppra(seed):
     assert abs(res.duration / theirs - 1.0) < 1e-3
     assert _dense_worst(res, joint_constraints(lim)) <= 1.0 + DENSE_RTOL
     assert res.report.violations() == []
-    assert len(res.binding) == 1000 and np.all(res.binding_ratio <= 1.0 + 1e-6)
-    assert np.median(res.binding_ratio) > 0.999  # something binds (almost) everywhere: it is time-optimal
+    spans = res.binding_spans                      # contiguous runs covering the whole path, in order
+    assert spans[0].s0 == 0.0 and spans[-1].s1 == 1.0
+    assert all(a.s1 == b.s0 for a, b in zip(spans, spans[1:], strict=False))
+    assert all(a.binding.label != b.binding.label for a, b in zip(spans, spans[1:], strict=False))
+    fractions = np.array([sp.binding.fraction for sp in spans])
+    assert np.all(fractions <= 1.0 + 1e-6)
+    assert np.all(fractions > 0.99)                # something binds on every run: it is time-optimal
+    assert all(sp.binding.quantity in ("velocity", "acceleration") and 1 <= sp.binding.joint <= 6 for sp in spans)
+    assert res.report.binding.fraction == pytest.approx(1.0, abs=1e-6)
+    assert res.warnings == ()
 
 
 def test_torque_against_toppra(ur5):
@@ -65,12 +73,26 @@ def test_torque_against_toppra(ur5):
 
     U = ur5.limits.torque * 0.45
     lim = JointLimits(velocity=UR5_V, torque=U)
-    res = time_optimal(cs, lim, ur5, grid=1000)
+    res = time_optimal(cs, lim, robot=ur5, grid=1000)
     theirs = _toppra_duration(cs, UR5_V, None, 1000, torque=(inv_dyn, U))
     assert abs(res.duration / theirs - 1.0) < 1e-3
     cons = (JointDerivativeConstraint("velocity", UR5_V), JointTorqueConstraint(ur5, U))
     assert _dense_worst(res, cons) <= 1.0 + DENSE_RTOL
-    assert any("torque" in b for b in res.binding)
+    assert any(sp.binding.quantity == "torque" for sp in res.binding_spans)
+
+
+def test_the_result_is_its_trajectory():
+    """A timed result samples like a trajectory (the contract's results rule) and is frozen."""
+    cs = waypoint_spline(3)
+    res = time_optimal(cs, JointLimits(velocity=UR5_V, acceleration=UR5_A), grid=200)
+    assert isinstance(res, Trajectory) and res.dof == 6 and res.duration == res.trajectory.duration
+    t = np.linspace(0.0, res.duration, 57)
+    ours, theirs = res.sample(t), res.trajectory.sample(t)
+    for name in ("q", "qd", "qdd", "qddd"):
+        np.testing.assert_array_equal(getattr(ours, name), getattr(theirs, name))
+    with pytest.raises(AttributeError):
+        res.repairs = 0
+    assert isinstance(res.binding_spans, tuple) and isinstance(res.warnings, tuple)
 
 
 def test_duration_converges_with_the_grid():
@@ -85,26 +107,26 @@ def test_duration_converges_with_the_grid():
 def test_nonzero_end_speeds():
     cs = waypoint_spline(12)
     lim = JointLimits(velocity=UR5_V, acceleration=UR5_A)
-    res = time_optimal(cs, lim, grid=400, sd_start=0.05, sd_end=0.1)
+    res = time_optimal(cs, lim, grid=400, sd0=0.05, sd1=0.1)
     assert res.sd[0] == pytest.approx(0.05, rel=1e-9) and res.sd[-1] == pytest.approx(0.1, rel=1e-9)
     smp = res.trajectory.sample([0.0, res.duration])
     np.testing.assert_allclose(smp.qd[0], cs(0.0, 1) * 0.05, rtol=1e-9, atol=1e-12)
     np.testing.assert_allclose(smp.qd[1], cs(1.0, 1) * 0.1, rtol=1e-9, atol=1e-12)
     assert _dense_worst(res, joint_constraints(lim)) <= 1.0 + DENSE_RTOL
-    with pytest.raises(LimitViolation, match="sd_start"):
-        time_optimal(cs, lim, grid=200, sd_start=50.0)
+    with pytest.raises(LimitViolation, match="sd0"):
+        time_optimal(cs, lim, grid=200, sd0=50.0)
 
 
 def test_tcp_speed_constraint(ur5):
     cs = waypoint_spline(13, scale=0.3)
     cons = [JointDerivativeConstraint("velocity", UR5_V), JointDerivativeConstraint("acceleration", UR5_A),
             TcpConstraint("TCP speed", 0.25)]
-    res = time_optimal(cs, cons, ur5, grid=500)
+    res = time_optimal(cs, cons, robot=ur5, grid=500)
     t = np.linspace(0.0, res.duration, 4001)
     smp = res.trajectory.sample(t)
     v = np.einsum("nij,nj->ni", ur5.jacobian(smp.q)[:, :3], smp.qd)
     assert np.linalg.norm(v, axis=1).max() <= 0.25 * (1 + DENSE_RTOL)
-    assert "TCP speed" in res.binding
+    assert "TCP speed" in {sp.binding.label for sp in res.binding_spans}
 
 
 def test_uniform_scaling_never_beats_time_optimal(ur5):
@@ -113,8 +135,8 @@ def test_uniform_scaling_never_beats_time_optimal(ur5):
         cs = waypoint_spline(seed, scale=0.4)
         traj = identity_timing(JointPath(cs))            # the path timed with t = s (1 s)
         U = ur5.limits.torque * 0.45
-        uni = scale_uniform(traj, ur5, torque=U)
-        opt = time_optimal(cs, [JointTorqueConstraint(ur5, U)], ur5, grid=1000)
+        uni = scale_uniform(ur5, traj, torque=U)
+        opt = time_optimal(cs, [JointTorqueConstraint(ur5, U)], robot=ur5, grid=1000)
         assert opt.duration <= uni.duration * (1 + 1e-6)
 
 
@@ -125,7 +147,7 @@ def test_gravity_above_the_limit_is_located(ur5):
     g = np.abs(ur5.gravity(q))
     U = np.maximum(g * 0.8, 1.0)                  # joint 2 cannot even hold the arm
     with pytest.raises(LimitViolation, match=r"s = .*gravity torque of joint 2.*torque limit"):
-        time_optimal(cs, JointLimits(velocity=UR5_V, torque=U), ur5, grid=200)
+        time_optimal(cs, JointLimits(velocity=UR5_V, torque=U), robot=ur5, grid=200)
 
 
 def test_bad_arguments(ur5):
@@ -133,8 +155,10 @@ def test_bad_arguments(ur5):
     lim = JointLimits(velocity=UR5_V, acceleration=UR5_A)
     with pytest.raises(InvalidInput, match="grid"):
         time_optimal(cs, lim, grid=1)
-    with pytest.raises(InvalidInput, match="sd_end"):
-        time_optimal(cs, lim, sd_end=-1.0)
+    with pytest.raises(InvalidInput, match="sd1"):
+        time_optimal(cs, lim, sd1=-1.0)
+    with pytest.raises(InvalidInput, match=r"`verify_period` must be in \(0, 0.1\] s"):
+        time_optimal(cs, lim, verify_period=0.5)
     with pytest.raises(InvalidInput, match="robot"):
         time_optimal(cs, JointLimits(velocity=UR5_V, torque=np.ones(6)))
     with pytest.raises(InvalidInput, match="jerk limit alone"):
@@ -153,13 +177,13 @@ def test_torque_speed_curve(ur5):
     U = ur5.limits.torque * 0.45
     curve = TorqueSpeedCurve(ur5, U, knee_speed=np.full(6, 0.8), max_speed=np.full(6, 3.2))
     base = [JointDerivativeConstraint("velocity", UR5_V), JointDerivativeConstraint("acceleration", UR5_A)]
-    flat = time_optimal(cs, [*base, JointTorqueConstraint(ur5, U)], ur5, grid=500)
-    res = time_optimal(cs, [*base, curve], ur5, grid=500)
+    flat = time_optimal(cs, [*base, JointTorqueConstraint(ur5, U)], robot=ur5, grid=500)
+    res = time_optimal(cs, [*base, curve], robot=ur5, grid=500)
     assert res.duration > flat.duration
     t = np.linspace(0.0, res.duration, int(res.duration / 2e-4) + 2)
     ev = curve.evaluate(res.trajectory.sample(t))
     assert ev.worst <= 1.0 + DENSE_RTOL
     assert ev.worst > 0.999                                  # it binds
-    assert any("speed-dependent torque" in b for b in res.binding)
+    assert any("speed-dependent torque" in sp.binding.quantity for sp in res.binding_spans)
     smp = res.trajectory.sample(t)
     assert np.abs(smp.qd).max() <= 3.2

@@ -109,13 +109,20 @@ def _limits(robot: Robot, vmax: str | None, amax: str | None, jmax: str | None, 
 
 
 def _segments(res: TimeOptimalResult) -> list[dict[str, Any]]:
-    """Runs of grid intervals with the same binding constraint: ``[{binding, s_from, s_to}]``."""
+    """Runs of grid intervals with the same binding limit: ``[{binding, joint, quantity, fraction, s_from, s_to}]``.
+
+    Runs of the same label (a constraint with several path forms, e.g. a torque–speed
+    curve) are joined; joints count from 1.
+    """
     out: list[dict[str, Any]] = []
-    for i, name in enumerate(res.binding):
-        if out and out[-1]["binding"] == name:
-            out[-1]["s_to"] = float(res.s[i + 1])
+    for span in res.binding_spans:
+        b = span.binding
+        if out and out[-1]["binding"] == b.label:
+            out[-1]["s_to"] = span.s1
+            out[-1]["fraction"] = max(out[-1]["fraction"], b.fraction)
         else:
-            out.append({"binding": name, "s_from": float(res.s[i]), "s_to": float(res.s[i + 1])})
+            out.append({"binding": b.label, "quantity": b.quantity, "joint": b.joint, "fraction": b.fraction,
+                        "s_from": span.s0, "s_to": span.s1})
     return out
 
 
@@ -160,10 +167,10 @@ def retime_command(
     path = CubicSpline(s, q) if q.shape[0] > 2 else CubicSpline(s, q, bc_type="natural")
     limits = _limits(robot, vmax, amax, jmax, torque_scale)
     dynamics = robot if robot.has_dynamics else None
-    res = time_optimal(path, limits, dynamics, grid=grid)
+    res = time_optimal(path, limits, robot=dynamics, grid=grid)
     smp = sample_every(res.trajectory, what="the retimed path")
     t = smp.t
-    peaks = {e.constraint.quantity: [float(x) for x in e.peak_fraction] for e in res.report.evaluations}
+    peaks = {name: [float(x) for x in p] for name, p in res.report.peak_fractions().items()}
     segs = _segments(res)
     torque = robot.inverse_dynamics(smp.q, smp.qd, smp.qdd) if dynamics is not None else None
     title = f"{robot.name}: {q.shape[0]} waypoints retimed to {res.duration:.4g} s"
@@ -175,10 +182,10 @@ def retime_command(
             from ..viz.retime_figure import save_retime_figure
 
             ratio = None if limits.torque is None or torque is None else torque / limits.torque
-            save_retime_figure(outputs.path("--plot"), res.s, res.sd, speed_limit_curves(res, limits, dynamics),
+            save_retime_figure(outputs.path("--plot"), res.s, res.sd, speed_limit_curves(res, limits, robot=dynamics),
                                t=t, torque_ratio=ratio, title=f"{robot.name}: {res.duration:.4g} s")
         if report is not None:
-            worst = {e.constraint.quantity: max(e.peak_fraction) for e in res.report.evaluations}
+            worst = {name: max(p) for name, p in peaks.items()}
             write_motion_report(outputs.path("--report"), smp, title=title, robot=robot, limits=limits,
                                 peaks=worst, torque=torque, max_frames=animate_frames,
                                 summary={"grid intervals": grid, "repairs": res.repairs,
@@ -195,7 +202,8 @@ def retime_command(
                           "units": {"duration": "s", "optimality_gap": "fraction of the lower bound on the duration",
                                     "peak_ratio": "per joint (joint 1 first), fraction of its limit",
                                     "binding": "s_from, s_to: path parameter of the waypoint spline (waypoints at "
-                                               "0 … 1 or their 's' column)",
+                                               "0 … 1 or their 's' column); joint from 1 (null for the tool); "
+                                               "fraction: largest fraction of the limit on the run",
                                     "samples_written": "1 ms samples"}}))
         return
     console = Console()

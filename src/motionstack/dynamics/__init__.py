@@ -18,10 +18,13 @@ Examples
 >>> res = time_optimal(path, JointLimits(velocity=[1.0, 1.0], acceleration=[4.0, 4.0]), grid=100)
 >>> res.report.violations()
 []
+
+Every timed result is the trajectory it computed (``res.duration``, ``res.dof``,
+``res.sample(t)``) and carries its ``report`` and ``warnings``.
 """
 
 from .actuator import TorqueSpeedCurve
-from .optimal_timing import TimeOptimalResult, time_optimal
+from .optimal_timing import BindingSpan, TimeOptimalResult, time_optimal
 from .path import JointPath, PathGeometry, as_path
 from .path_dynamics import PathDynamics, path_dynamics
 from .retimed import RetimedTrajectory, identity_timing
@@ -34,6 +37,7 @@ from .scaling import (
 )
 
 __all__ = [
+    "BindingSpan",
     "JointPath",
     "PathDynamics",
     "PathGeometry",

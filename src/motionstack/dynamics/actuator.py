@@ -40,8 +40,8 @@ class TorqueSpeedCurve(Constraint):
 
     Examples
     --------
-    >>> from motionstack.robot import load
-    >>> ur5 = load("ur5")
+    >>> from motionstack.robot import load_robot
+    >>> ur5 = load_robot("ur5")
     >>> curve = TorqueSpeedCurve(ur5, ur5.limits.torque, [2.0] * 6, [3.5] * 6)
     >>> float(curve.torque_at(1, 2.75))      # joint 2 at 2.75 rad/s: half way down
     75.0
@@ -97,7 +97,7 @@ class TorqueSpeedCurve(Constraint):
             self._cache = (key, (a, b, g))
         return self._cache[1]
 
-    def path_form(self, geometry: Any, x_ref: ArrayLike | None = None) -> tuple[PathForm, ...]:
+    def path_form(self, geometry: Any, *, x_ref: ArrayLike | None = None) -> tuple[PathForm, ...]:
         """The flat part, the speed bound and (given ``x_ref``, shape (N,)) the tangent rows."""
         a, b, c = self._dynamics(geometry)
         dq = np.asarray(geometry.dq, dtype=float)

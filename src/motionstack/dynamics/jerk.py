@@ -142,8 +142,13 @@ def _solve_lp(stack, third, factor, jfactor, x_ref, delta, N, x0, xN):
 
 
 def jerk_limited(path: JointPath, stack: StackedForms, third: list[PathForm], geo: PathGeometry, x_ref: FloatArray,
-                 factor: FloatArray, cons: tuple, dt: float, robot: Any, evaluate_on) -> tuple:
-    """The jerk-limited law below the TOPP-RA profile ``x_ref``: (trajectory, ṡ, s̈ at nodes, report, repairs)."""
+                 factor: FloatArray, cons: tuple, evaluate_on: Any, *, period: float, robot: Any | None = None
+                 ) -> tuple:
+    """The jerk-limited law below the TOPP-RA profile ``x_ref``: (trajectory, ṡ, s̈ at nodes, report, repairs).
+
+    ``evaluate_on(cons, samples, robot)`` evaluates the constraints on the law sampled every
+    ``period`` (s) and at the nodes; ``robot`` is what it needs for torques and the TCP.
+    """
     s = geo.s[::2]
     N = len(s) - 1
     delta = np.diff(s)
@@ -156,10 +161,10 @@ def jerk_limited(path: JointPath, stack: StackedForms, third: list[PathForm], ge
         sd = np.sqrt(x)
         t = node_times_linear_u(s, x, u)
         traj = RetimedTrajectory(path, quintic_law(s, sd, u, t))
-        check_sample_budget(sample_count(traj.duration, dt), dof=dof,
-                            what=f"verifying a {traj.duration:.4g} s timing every {dt:g} s",
+        check_sample_budget(sample_count(traj.duration, period), dof=dof,
+                            what=f"verifying a {traj.duration:.4g} s timing every {period:g} s",
                             hint="the limits allow only a very slow motion: check their units")
-        tt = np.union1d(np.append(np.arange(0.0, traj.duration, dt), traj.duration), t)
+        tt = np.union1d(np.append(np.arange(0.0, traj.duration, period), traj.duration), t)
         samples = traj.sample(tt)
         report = evaluate_on(cons, samples, robot)
         if report.worst <= 1.0 + LIMIT_RTOL:

@@ -1,6 +1,6 @@
 """Time-optimal path parameterisation (TOPP-RA) with a guarantee at every 1 ms sample.
 
-``time_optimal(path, limits, robot)`` times a fixed geometric path ``q(s)`` as fast as
+``time_optimal(path, limits, robot=…)`` times a fixed geometric path ``q(s)`` as fast as
 the joint velocity, acceleration, torque (with actuator torque–speed curves) and TCP
 speed limits allow, then — when jerk is limited — smooths the law (:mod:`.jerk`).
 
@@ -11,7 +11,7 @@ Method
 2. Reachability analysis (:mod:`.reachability`): backward controllable sets, forward
    greedy pass; the per-stage LP in ``(s̈, ṡ²)`` is solved exactly in closed form.
 3. **Repair.** The grid holds the constraints at the nodes only; the returned trajectory
-   is sampled every ``verify_dt`` (1 ms) and evaluated by the constraint layer (the nodes
+   is sampled every ``verify_period`` (1 ms) and evaluated by the constraint layer (the nodes
    hold exactly by construction). Where a sample exceeds a limit by a ratio ``r > 1``, that limit is shrunk by
    ``1/r`` at the two nodes of the sample's interval and the passes are run again (the
    path dynamics are not recomputed). The result is verified; it never violates a limit
@@ -34,7 +34,15 @@ import numpy as np
 
 from ..budget import check_sample_budget, sample_count
 from ..errors import InvalidInput, LimitViolation
-from ..limits import LIMIT_RTOL, ConstraintReport, JointTorqueConstraint, PathForm, TcpConstraint
+from ..limits import (
+    LIMIT_RTOL,
+    Binding,
+    ConstraintReport,
+    JointTorqueConstraint,
+    PathForm,
+    TcpConstraint,
+)
+from ..trajectory import TrajectoryResult
 from ..validation import FloatArray, as_scalar
 from .jerk import jerk_limited
 from .path import JointPath, PathGeometry, as_path
@@ -50,7 +58,7 @@ from .reachability import (
 from .retimed import RetimedTrajectory, constant_acceleration_law
 from .stages import StackedForms, stack_forms
 
-__all__ = ["MAX_GRID", "TimeOptimalResult", "time_optimal"]
+__all__ = ["MAX_GRID", "BindingSpan", "TimeOptimalResult", "time_optimal"]
 
 _MAX_REPAIRS = 12
 #: Most grid intervals: each is a variable of the reachability passes (10⁵ take seconds).
@@ -59,46 +67,75 @@ _LINEARISATIONS = 3
 _REPAIR_MARGIN = 1e-7  # shrink a bit more than the measured excess, so one repair usually suffices
 
 
+@dataclass(frozen=True, slots=True)
+class BindingSpan:
+    """A run of grid intervals along which the same limit binds.
+
+    Attributes
+    ----------
+    binding : Binding
+        The limit (joint numbered from 1) and its largest fraction on the run (``≈ 1``
+        where it sets the path speed).
+    s0, s1 : float
+        Where the run starts and ends, in the path parameter ``s``.
+
+    Examples
+    --------
+    >>> BindingSpan(Binding("velocity", 2, 1.0), 0.25, 0.5).describe()
+    'joint 2 velocity on s ∈ [0.25, 0.5]'
+    """
+
+    binding: Binding
+    s0: float
+    s1: float
+
+    def describe(self) -> str:
+        """One phrase: ``"joint 2 velocity on s ∈ [0.25, 0.5]"``."""
+        return f"{self.binding.label} on s ∈ [{self.s0:.3g}, {self.s1:.3g}]"
+
+
 @dataclass(frozen=True, slots=True, eq=False)
-class TimeOptimalResult:
-    """A time-optimal timing of a path.
+class TimeOptimalResult(TrajectoryResult):
+    """A time-optimal timing of a path: the timed trajectory itself, and what was computed about it.
+
+    It is a :class:`~motionstack.Trajectory` (``duration`` in s, ``dof``, ``sample(t)``:
+    those of ``trajectory``).
 
     Attributes
     ----------
     trajectory : RetimedTrajectory
-        The joint trajectory ``q(s(t))`` (``duration``, ``dof``, ``sample(t)``).
-    duration : float
-        s.
+        The joint trajectory ``q(s(t))``.
     s : ndarray, shape (N + 1,)
         The grid of the path parameter.
     sd : ndarray, shape (N + 1,)
         Path speed ``ṡ`` at the grid nodes (1/s).
-    sdd : ndarray, shape (N,)
-        Path acceleration ``s̈`` on each interval (at the nodes for a jerk-limited law).
-    binding : tuple of str, length N
-        Which constraint binds on each grid interval (``'joint 2 acceleration'``).
-    binding_ratio : ndarray, shape (N,)
-        Its ratio to the limit there (``≈ 1`` where it binds).
+    sdd : ndarray, shape (N,) or (N + 1,)
+        Path acceleration ``s̈`` on each interval (at the nodes for a jerk-limited law), 1/s².
+    binding_spans : tuple of BindingSpan
+        Which limit binds where: consecutive grid intervals on which the same limit is
+        the closest to its bound, in order along ``s``, covering the whole path.
     report : ConstraintReport
-        Every constraint evaluated on the verification samples (``report.worst ≤ 1``).
+        Every constraint evaluated on the verification samples (``report.worst ≤ 1``;
+        ``report.peak_values()``, ``report.peak_fractions()``, ``report.binding``).
     repairs : int
         How many times limits were shrunk locally to repair overshoot between nodes.
     lower_bound : float
         The time-optimal duration without the jerk limit on the same grid: a lower bound on
         every timing that respects the limits (up to the grid's discretisation error, about
-        1e-5 relative at ``grid = 1000``); equal to ``duration`` without a jerk limit.
+        1e-5 relative at ``grid = 1000``); equal to ``duration`` without a jerk limit, s.
+    warnings : tuple of str
+        What the caller should know about this timing (empty when nothing).
     """
 
     trajectory: RetimedTrajectory
-    duration: float
     s: FloatArray
     sd: FloatArray
     sdd: FloatArray
-    binding: tuple[str, ...]
-    binding_ratio: FloatArray
+    binding_spans: tuple[BindingSpan, ...]
     report: ConstraintReport
     repairs: int
     lower_bound: float
+    warnings: tuple[str, ...] = ()
 
     @property
     def optimality_gap(self) -> float:
@@ -106,10 +143,29 @@ class TimeOptimalResult:
         return self.duration / self.lower_bound - 1.0
 
 
+def _binding_spans(stack: StackedForms, ratio: FloatArray, s: FloatArray) -> tuple[BindingSpan, ...]:
+    """Runs of intervals whose largest ratio ``ratio`` (N, M) belongs to the same column."""
+    arg = np.argmax(ratio, axis=1)
+    fraction = ratio[np.arange(len(arg)), arg]
+    starts = np.flatnonzero(np.r_[True, arg[1:] != arg[:-1]])
+    ends = np.r_[starts[1:], len(arg)]
+    peaks = np.maximum.reduceat(fraction, starts)
+    named: dict[int, tuple[str, int | None]] = {}
+    spans = []
+    for first, last, peak in zip(starts.tolist(), ends.tolist(), peaks.tolist(), strict=True):
+        col = int(arg[first])
+        if col not in named:
+            con = stack.constraint_of(col)
+            named[col] = (con.quantity, con.joint_number(int(stack.component[col])))
+        quantity, joint = named[col]
+        spans.append(BindingSpan(Binding(quantity, joint, peak), float(s[first]), float(s[last])))
+    return tuple(spans)
+
+
 def _geometry_and_forms(path: JointPath, cons: tuple, robot: Any, grid: int
                         ) -> tuple[PathGeometry, StackedForms, list[PathForm]]:
     s = np.linspace(path.s_start, path.s_end, 2 * grid + 1)
-    geo = path.geometry(s, robot, tcp=needs_tcp(cons))
+    geo = path.geometry(s, robot=robot, tcp=needs_tcp(cons))
     stack, third = _forms(cons, geo, None)
     return geo, stack, third
 
@@ -119,7 +175,7 @@ def _forms(cons: tuple, geo: PathGeometry, x_ref: FloatArray | None) -> tuple[St
     second: list[PathForm] = []
     third: list[PathForm] = []
     for c in cons:
-        out = c.path_form(geo, x_ref) if getattr(c, "linearised", False) else c.path_form(geo)
+        out = c.path_form(geo, x_ref=x_ref) if getattr(c, "linearised", False) else c.path_form(geo)
         for f in (out if isinstance(out, tuple) else (out,)):
             (third if f.kind == "third-order" else second).append(f)
     return stack_forms(second), third
@@ -151,13 +207,13 @@ def _infeasible(stack: StackedForms, n: int, why: np.ndarray, s: FloatArray) -> 
     what = " and ".join(seen) if seen else f"the limits around s = {s[2 * n]:.6g}"
     return LimitViolation(
         f"no admissible timing: on [s = {s[2 * n]:.6g}, {s[2 * n + 2]:.6g}] {what} leave no path speed from which "
-        "the end of the path can be reached within the limits — hint: relax that limit or lower `sd_end`")
+        "the end of the path can be reached within the limits — hint: relax that limit or lower `sd1`")
 
 
 def _solve(stack: StackedForms, delta: FloatArray, s: FloatArray, factor: FloatArray | None,
            x_start: tuple[float, float], x_end: tuple[float, float], x_max: float
            ) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
-    A, B, L, H = stack.rows(delta, factor)
+    A, B, L, H = stack.rows(delta, factor=factor)
     if np.isfinite(x_max):  # the path-speed cap: one pure row per stage
         A = np.hstack([A, np.zeros((A.shape[0], 1))])
         B = np.hstack([B, np.ones((B.shape[0], 1))])
@@ -173,8 +229,8 @@ def _solve(stack: StackedForms, delta: FloatArray, s: FloatArray, factor: FloatA
         side = "above the largest" if x_req > hi[0] else "below the smallest"
         bound = np.sqrt(hi[0] if x_req > hi[0] else lo[0])
         raise LimitViolation(
-            f"`sd_start` = {np.sqrt(x_req):.6g} is {side} path speed {bound:.6g} at s = {s[0]:.6g} from which "
-            "the path can be followed within the limits — hint: change `sd_start`")
+            f"`sd0` = {np.sqrt(x_req):.6g} is {side} path speed {bound:.6g} at s = {s[0]:.6g} from which "
+            "the path can be followed within the limits — hint: change `sd0`")
     x, u, _ = forward_pass(A, B, L, H, delta, lo, hi, min(max(x0, lo[0]), hi[0]))
     return x, u, lo, hi
 
@@ -215,25 +271,25 @@ def evaluate_on_joint_samples(cons: tuple, samples: Any, robot: Any | None) -> C
     return ConstraintReport(tuple(evals))
 
 
-def _check_samples(traj: RetimedTrajectory, dt: float) -> FloatArray:
-    """Every ``dt`` and the end. (The nodes need no samples: the LP holds every constraint
+def _check_samples(traj: RetimedTrajectory, period: float) -> FloatArray:
+    """Every ``period`` and the end. (The nodes need no samples: the LP holds every constraint
     exactly there, on both sides of the ``s̈`` step.)"""
     T = traj.duration
-    check_sample_budget(sample_count(T, dt), dof=traj.dof,
-                        what=f"verifying a {T:.4g} s timing every {dt:g} s",
+    check_sample_budget(sample_count(T, period), dof=traj.dof,
+                        what=f"verifying a {T:.4g} s timing every {period:g} s",
                         hint="the limits allow only a very slow motion: check their units")
-    return np.append(np.arange(0.0, T, dt), T)
+    return np.append(np.arange(0.0, T, period), T)
 
 
 def time_optimal(
     path: Any,
     limits: Any,
+    *,
     robot: Any | None = None,
     grid: int = 1000,
-    sd_start: float = 0.0,
-    sd_end: float = 0.0,
-    *,
-    verify_dt: float = 1e-3,
+    sd0: float | tuple[float, float] = 0.0,
+    sd1: float | tuple[float, float] = 0.0,
+    verify_period: float = 1e-3,
     sd_max: float | None = None,
 ) -> TimeOptimalResult:
     """The fastest timing of a fixed path within velocity, acceleration, torque and jerk limits.
@@ -252,10 +308,10 @@ def time_optimal(
         Needed for torque limits given in a ``JointLimits`` and for TCP constraints.
     grid : int
         Number of grid intervals along ``s`` (``grid + 1`` nodes), ≥ 2.
-    sd_start, sd_end : float or (float, float)
+    sd0, sd1 : float or (float, float)
         Path speed ``ṡ`` at the start and the end (1/s), ≥ 0, or a ``(min, max)`` range
         (the start then takes the fastest admissible value in it).
-    verify_dt : float
+    verify_period : float
         Sample spacing of the verification (s).
     sd_max : float, optional
         A cap on the path speed ``ṡ`` everywhere (1/s).
@@ -263,6 +319,8 @@ def time_optimal(
     Returns
     -------
     TimeOptimalResult
+        The timed trajectory (``duration``, ``dof``, ``sample(t)``), with its ``report``
+        and where each limit binds (``binding_spans``).
 
     Raises
     ------
@@ -270,7 +328,7 @@ def time_optimal(
         A malformed argument (the message names it).
     LimitViolation
         No timing respects the limits (the message names ``s``, the joint and the
-        constraint), or ``sd_start`` is too high.
+        constraint), or ``sd0`` is too high.
 
     Examples
     --------
@@ -281,22 +339,24 @@ def time_optimal(
     >>> res = time_optimal(path, JointLimits(velocity=[1.0, 1.0], acceleration=[2.0, 2.0]), grid=200)
     >>> round(res.duration, 2), res.report.violations()
     (3.01, [])
+    >>> res.sample([0.0, res.duration]).q.shape                 # the result is the trajectory
+    (2, 2)
     """
     p = as_path(path)
     if isinstance(grid, bool) or not isinstance(grid, int | np.integer) or not 2 <= grid <= MAX_GRID:
         raise InvalidInput(f"`grid` must be an integer in [2, {MAX_GRID:,}] (grid intervals), got {grid!r}"[:200])
     grid = int(grid)
-    x_start, x_end = _speed_range("sd_start", sd_start), _speed_range("sd_end", sd_end)
+    x_start, x_end = _speed_range("sd0", sd0), _speed_range("sd1", sd1)
     x_max = np.inf
     if sd_max is not None:
         cap = as_scalar("sd_max", sd_max)
         if cap <= 0.0:
             raise InvalidInput(f"`sd_max` must be > 0 (a path speed, 1/s), got {cap!r}")
         x_max = cap * cap
-    dt = as_scalar("verify_dt", verify_dt)
-    if not 0.0 < dt <= 0.1:
-        raise InvalidInput(f"`verify_dt` must be in (0, 0.1] s, got {dt!r}")
-    cons = gather_constraints(limits, p.dof, robot)
+    period = as_scalar("verify_period", verify_period)
+    if not 0.0 < period <= 0.1:
+        raise InvalidInput(f"`verify_period` must be in (0, 0.1] s, got {period!r}")
+    cons = gather_constraints(limits, p.dof, robot=robot)
     geo, stack, third = _geometry_and_forms(p, cons, robot, grid)
     s_fine = geo.s
     s = s_fine[::2]
@@ -323,7 +383,7 @@ def time_optimal(
             repairs += 1
         sd = np.sqrt(np.maximum(x, 0.0))
         traj = RetimedTrajectory(p, constant_acceleration_law(s, sd))
-        samples = traj.sample(_check_samples(traj, dt))
+        samples = traj.sample(_check_samples(traj, period))
         report = evaluate_on_joint_samples(timing_cons, samples, robot)
         if report.worst <= 1.0 + LIMIT_RTOL:
             break
@@ -333,22 +393,16 @@ def time_optimal(
                                  "— hint: raise `grid`")
         factor = _shrink(factor, stack, report, samples.t, traj, s_fine)
         repairs += 1
-    duration = traj.duration
-    lower_bound = duration
+    lower_bound = traj.duration
     sdd = u
     if third:
-        traj, sd, sdd, report, more = jerk_limited(p, stack, third, geo, x, factor, cons, dt, robot,
-                                                   evaluate_on_joint_samples)
+        traj, sd, sdd, report, more = jerk_limited(p, stack, third, geo, x, factor, cons, evaluate_on_joint_samples,
+                                                   period=period, robot=robot)
         repairs += more
-        duration = traj.duration
         x = sd * sd
         u = 0.5 * (sdd[:-1] + sdd[1:])
-    ratio = stack.ratios(u, x)
-    arg = np.argmax(ratio, axis=1)
-    labels = [stack.label(c) for c in range(stack.columns)]
-    binding = tuple(labels[int(c)] for c in arg)
-    return TimeOptimalResult(traj, duration, s, sd, sdd, binding, ratio[np.arange(len(arg)), arg],
-                             report, repairs, lower_bound)
+    spans = _binding_spans(stack, stack.ratios(u, x), s)
+    return TimeOptimalResult(traj, s, sd, sdd, spans, report, repairs, lower_bound)
 
 
 def _shrink_factor(ratio: FloatArray) -> FloatArray:

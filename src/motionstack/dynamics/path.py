@@ -199,7 +199,7 @@ class JointPath:
                 raise InvalidInput(f"`path`: {name}(s) is not finite on [{s[0]:g}, {s[-1]:g}]")
         return out[0], out[1], out[2], out[3]
 
-    def geometry(self, s: ArrayLike, robot: Any | None = None, *, tcp: bool = False) -> PathGeometry:
+    def geometry(self, s: ArrayLike, *, robot: Any | None = None, tcp: bool = False) -> PathGeometry:
         """The :class:`PathGeometry` at ``s``; with ``tcp`` the TCP rates ``dp/ds = J(q) q'``."""
         s = np.atleast_1d(np.asarray(s, dtype=float))
         q, dq, ddq, dddq = self.derivatives(s)

@@ -46,15 +46,15 @@ class PathDynamics:
         return self.a * sdd + self.b * sd * sd + self.c
 
 
-def path_dynamics(path: Any, robot: Any, s: ArrayLike) -> PathDynamics:
+def path_dynamics(robot: Any, path: Any, s: ArrayLike) -> PathDynamics:
     """The coefficients ``a(s), b(s), c(s)`` of the torques along ``path`` at ``s``.
 
     Parameters
     ----------
-    path : Trajectory, scipy PPoly/CubicSpline or JointPath
-        The geometric path ``q(s)``.
     robot : Robot
         With dynamics (``inverse_dynamics``, ``gravity``).
+    path : Trajectory, scipy PPoly/CubicSpline or JointPath
+        The geometric path ``q(s)``.
     s : array_like, shape (N,)
         Grid of the path parameter (within the path's range).
 
@@ -71,10 +71,10 @@ def path_dynamics(path: Any, robot: Any, s: ArrayLike) -> PathDynamics:
     --------
     >>> import numpy as np
     >>> from scipy.interpolate import CubicSpline
-    >>> from motionstack.robot import load
-    >>> robot = load("planar2r")
+    >>> from motionstack.robot import load_robot
+    >>> robot = load_robot("planar2r")
     >>> path = CubicSpline([0.0, 1.0], [[0.0, 0.0], [1.0, 0.5]])
-    >>> pd = path_dynamics(path, robot, np.linspace(0.0, 1.0, 5))
+    >>> pd = path_dynamics(robot, path, np.linspace(0.0, 1.0, 5))
     >>> q, dq, ddq, _ = as_path(path).derivatives(pd.s)
     >>> tau = robot.inverse_dynamics(q, dq * 0.7, dq * 0.2 + ddq * 0.49)   # ṡ = 0.7, s̈ = 0.2
     >>> bool(np.allclose(pd.torque(np.full(5, 0.2), np.full(5, 0.7)), tau))

@@ -19,7 +19,7 @@ from ..limits import (
 __all__ = ["gather_constraints", "is_jerk", "needs_tcp"]
 
 
-def gather_constraints(limits: Any, dof: int, robot: Any | None) -> tuple[Constraint, ...]:
+def gather_constraints(limits: Any, dof: int, *, robot: Any | None = None) -> tuple[Constraint, ...]:
     """The constraint objects of ``limits`` (a :class:`JointLimits` or a list of constraints).
 
     Position limits are left out: a retiming never changes the path's shape.

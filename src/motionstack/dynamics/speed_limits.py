@@ -42,11 +42,16 @@ def form_speed_limit(form: PathForm) -> FloatArray:
     return np.sqrt(np.maximum(x, 0.0))
 
 
-def speed_limit_curves(result: TimeOptimalResult, limits: Any, robot: Any | None = None) -> dict[str, FloatArray]:
-    """Per constraint (by quantity, e.g. ``'velocity'``), the path-speed limit on ``result.s``."""
+def speed_limit_curves(result: TimeOptimalResult, limits: Any, *, robot: Any | None = None
+                       ) -> dict[str, FloatArray]:
+    """Per constraint (by quantity, e.g. ``'velocity'``), the path-speed limit on ``result.s`` (1/s).
+
+    ``limits`` and ``robot`` are those ``result`` was computed with (see
+    :func:`~motionstack.dynamics.time_optimal`).
+    """
     path = as_path(result.trajectory.path)
-    cons = gather_constraints(limits, path.dof, robot)
-    geo = path.geometry(result.s, robot, tcp=needs_tcp(cons))
+    cons = gather_constraints(limits, path.dof, robot=robot)
+    geo = path.geometry(result.s, robot=robot, tcp=needs_tcp(cons))
     out: dict[str, FloatArray] = {}
     for c in cons:
         forms = c.path_form(geo)

@@ -51,7 +51,7 @@ class StackedForms:
         joint = con.joint_number(int(self.component[column]))  # noqa: SLF001 - the layer's own numbering
         return con.quantity if joint is None else f"joint {joint} {con.quantity}"
 
-    def rows(self, delta: FloatArray, factor: FloatArray | None = None
+    def rows(self, delta: FloatArray, *, factor: FloatArray | None = None
              ) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
         """Stage rows ``L ≤ A u + B x ≤ H``, shape (N, 3M); ``factor`` (2N + 1, M) shrinks limits."""
         lower, upper = self.lower, self.upper
@@ -73,7 +73,7 @@ class StackedForms:
         H = np.hstack([hi[first], hi[mid], hi[last]])
         return A, B, L, H
 
-    def interval_peaks(self, u: FloatArray, x: FloatArray, factor: FloatArray | None = None) -> FloatArray:
+    def interval_peaks(self, u: FloatArray, x: FloatArray, *, factor: FloatArray | None = None) -> FloatArray:
         """Predicted largest ratio to the (shrunk) limit inside every interval, (N, M).
 
         The quadratic in ``λ ∈ [0, 1]`` through the values at the two nodes and the
