@@ -181,9 +181,9 @@ def retime_command(
         if plot is not None:
             from ..viz.retime_figure import save_retime_figure
 
-            ratio = None if limits.torque is None or torque is None else torque / limits.torque
+            fraction = None if limits.torque is None or torque is None else torque / limits.torque
             save_retime_figure(outputs.path("--plot"), res.s, res.sd, speed_limit_curves(res, limits, robot=dynamics),
-                               t=t, torque_ratio=ratio, title=f"{robot.name}: {res.duration:.4g} s")
+                               t=t, torque_fraction=fraction, title=f"{robot.name}: {res.duration:.4g} s")
         if report is not None:
             worst = {name: max(p) for name, p in peaks.items()}
             write_motion_report(outputs.path("--report"), smp, title=title, robot=robot, limits=limits,

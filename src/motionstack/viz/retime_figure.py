@@ -20,7 +20,7 @@ def save_retime_figure(
     curves: Mapping[str, ArrayLike],
     *,
     t: ArrayLike | None = None,
-    torque_ratio: ArrayLike | None = None,
+    torque_fraction: ArrayLike | None = None,
     title: str = "",
 ) -> None:
     """Write the retiming figure to ``path`` (format from the suffix).
@@ -31,12 +31,13 @@ def save_retime_figure(
         The grid and the path speed ``ṡ`` (1/s).
     curves : mapping of str to array_like (N,)
         Each constraint's largest admissible ``ṡ`` on the grid (``inf`` where unbounded).
-    t, torque_ratio : array_like, optional
-        Sample times (s) and ``|τ|/U`` per joint, shape (len(t), dof): a second panel.
+    t, torque_fraction : array_like, optional
+        Sample times (s) and ``τ/U`` per joint (signed fraction of the torque limit), shape
+        (len(t), dof): a second panel.
     title : str
     """
     plt = pyplot()
-    panels = 2 if torque_ratio is not None else 1
+    panels = 2 if torque_fraction is not None else 1
     fig, axes = plt.subplots(panels, 1, figsize=(8, 3.2 * panels), squeeze=False)
     ax = axes[0, 0]
     s, sd = np.asarray(s, float), np.asarray(sd, float)
@@ -52,9 +53,9 @@ def save_retime_figure(
     ax.grid(alpha=0.3)
     if title:
         ax.set_title(title)
-    if torque_ratio is not None:
+    if torque_fraction is not None:
         ax2 = axes[1, 0]
-        r = np.asarray(torque_ratio, float)
+        r = np.asarray(torque_fraction, float)
         tt = np.asarray(t, float)
         for j in range(r.shape[1]):
             ax2.plot(tt, r[:, j], lw=1.0, label=f"joint {j + 1}")
