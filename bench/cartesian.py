@@ -24,7 +24,7 @@ from motionstack.cartesian import (
     plan_pose_trajectory,
 )
 from motionstack.execute import FollowResult, follow
-from motionstack.robot import load
+from motionstack.robot import load_robot
 
 
 def best_of(fn: Callable[[], object], repeat: int = 7) -> float:
@@ -37,7 +37,7 @@ def best_of(fn: Callable[[], object], repeat: int = 7) -> float:
 
 
 def main() -> None:
-    robot = load("puma560")
+    robot = load_robot("puma560")
     q0 = np.array([0.1, -0.6, 0.3, 0.2, 0.9, 0.1])
     T0 = robot.fk(q0)
     p0 = T0[:3, 3]

@@ -25,7 +25,7 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
-from motionstack.robot import load
+from motionstack.robot import load_robot
 from motionstack.robot.compiled_kinematics import fk_jacobian, lm_batch
 from motionstack.robot.numeric_ik import IKModel
 from motionstack.spatial import pose_distance
@@ -70,7 +70,7 @@ def line(label: str, value: str) -> None:
 def bench_fk(N: int) -> None:
     print(f"Forward kinematics and Jacobians, N = {N:,} configurations")
     for name in ("puma560", "ur5"):
-        r = load(name)
+        r = load_robot(name)
         Q = random_q(r, N, seed=1)
         t, rps = rate(lambda r=r, Q=Q: r.fk(Q), N)
         line(f"{name} fk (vectorised numpy)", f"{rps / 1e6:6.2f} M/s  ({t * 1e3:.1f} ms)")
@@ -98,7 +98,7 @@ def bench_fk(N: int) -> None:
 def bench_ik_closed(N: int, rtb) -> None:
     print(f"Closed-form IK, N = {N:,} poses (every branch)")
     for name in ("puma560", "ur5"):
-        r = load(name)
+        r = load_robot(name)
         T = r.fk(random_q(r, N, seed=2))
         t, rps = rate(lambda r=r, T=T: r.ik_batch(T), N)
         b = r.ik_batch(T)
@@ -107,7 +107,7 @@ def bench_ik_closed(N: int, rtb) -> None:
         line(f"{name} ik (one pose, list of IKSolution), median", f"{statistics.median(per) * 1e6:8.1f} µs")
     if rtb is not None:
         puma = rtb.models.DH.Puma560()
-        ours = load("puma560")
+        ours = load_robot("puma560")
         T = ours.fk(random_q(ours, 500, seed=3))
         from spatialmath import SE3
 
@@ -120,7 +120,7 @@ def bench_ik_numeric(n: int, rtb) -> None:
     print(f"Numeric IK to 1e-9 m / 1e-9 rad, {n} random reachable poses (compiled, numba)")
     goals = []
     for name in ("ur5", "arm7"):
-        r = load(name)
+        r = load_robot(name)
         Q = random_q(r, n, seed=4)
         T = r.fk(Q)
         seeds = random_q(r, n, seed=5)
@@ -197,8 +197,8 @@ def bench_ik_numeric(n: int, rtb) -> None:
 _FIRST_CALL = """
 import time, numpy as np
 t0 = time.perf_counter()
-from motionstack.robot import load
-r = load("ur5"); T = r.fk(np.full(6, 0.3))
+from motionstack.robot import load_robot
+r = load_robot("ur5"); T = r.fk(np.full(6, 0.3))
 t1 = time.perf_counter(); r.ik_numeric(T, np.zeros(6)); t2 = time.perf_counter()
 r.ik_numeric_batch(np.stack([T] * 300), np.zeros(6)); t3 = time.perf_counter()
 print(t1 - t0, t2 - t1, t3 - t2)
@@ -224,14 +224,14 @@ def bench_dynamics(N: int, rtb) -> None:
     print(f"Inverse dynamics, N = {N:,} samples")
     rng = np.random.default_rng(8)
     for name in ("puma560", "ur5", "arm7"):
-        r = load(name)
+        r = load_robot(name)
         Q = random_q(r, N, seed=9)
         V, A = rng.normal(size=(2, N, r.dof))
         t, rps = rate(lambda r=r, Q=Q, V=V, A=A: r.inverse_dynamics(Q, V, A), N)
         line(f"{name} inverse_dynamics (pinocchio RNEA per sample)", f"{rps:10,.0f} samples/s")
     if rtb is not None:
         puma = rtb.models.DH.Puma560().nofriction(coulomb=True, viscous=True)
-        ours = load("puma560")
+        ours = load_robot("puma560")
         Q = random_q(ours, 2000, seed=10)
         V, A = rng.normal(size=(2, 2000, 6))
         puma.gravity = [0.0, 0.0, -9.80665]

@@ -21,7 +21,7 @@ from motionstack.cartesian import (
     plan_pose_trajectory,
 )
 from motionstack.execute import follow
-from motionstack.robot import load
+from motionstack.robot import load_robot
 from motionstack.spatial import rotz
 
 
@@ -29,7 +29,7 @@ def main() -> None:
     tr = overfly([3, 3], [1, 9], [8, 9], 1.0, 2.0, depart=3.0)
     print(f"over-fly [Niku, §5.6]: ΔT = {tr.duration:g} s, A′ = {tr.depart_point.round(4).tolist()}, C′ = {tr.land_point.tolist()}")
 
-    puma = load("puma560")
+    puma = load_robot("puma560")
     q0 = np.array([0.1, -0.6, 0.3, 0.2, 0.9, 0.1])
     T0 = puma.fk(q0)
     limits = CartesianLimits(linear_velocity=0.25, linear_acceleration=1.0, linear_jerk=10.0,

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from motionstack.cli import main
-from motionstack.robot import load
+from motionstack.robot import load_robot
 from motionstack.robot.urdf import bundled_urdf
 
 TWO_LINK = """<robot name="two">
@@ -70,7 +70,7 @@ def test_limits_file_replaces_the_models_values(capsys, tmp_path):
     assert row["units"]["velocity"] == ["rad/s"] * 6 and row["units"]["torque"] == ["N*m"] * 6
     # the model's own values without --limits
     code, out, _ = run(capsys, "robots", "--robot", "ur5", "--json")
-    assert strict(out)[0]["velocity"] == pytest.approx(load("ur5").limits.velocity.round(3).tolist())
+    assert strict(out)[0]["velocity"] == pytest.approx(load_robot("ur5").limits.velocity.round(3).tolist())
 
 
 def test_robots_with_a_urdf_shows_that_robot_with_assumed_limits(capsys, urdf):
@@ -105,7 +105,7 @@ def test_prismatic_joints_in_mm_with_mm(capsys):
     assert code == 0
     res = strict(out)
     assert res["q"][2] == pytest.approx(100.0) and res["units"]["q"] == ["rad", "rad", "mm", "rad"]
-    T_m = load("scara").fk([0, 0, 0.1, 0])
+    T_m = load_robot("scara").fk([0, 0, 0.1, 0])
     assert res["position"]["z"] == pytest.approx(T_m[2, 3] * 1000)
 
 

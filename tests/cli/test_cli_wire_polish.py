@@ -6,7 +6,7 @@ import pytest
 from cli_wire import fails_before_work, gif_frames, has_inline_plotly, run, strict
 
 from motionstack.io import read_samples
-from motionstack.robot import load
+from motionstack.robot import load_robot
 from motionstack.spatial import pose_to_position
 
 PATH = ["polish", "path", "--robot", "puma560", "--part-frame", "0,0,0.1,0,0,0", "--tool-frame", "0.55,0,0.3,0,3.0,0",
@@ -30,7 +30,7 @@ def test_polish_path_out_is_the_executed_motion(capsys, tmp_path, points, ext):
     table = read_samples(out)
     assert table.t[-1] == pytest.approx(doc["duration"], abs=1e-9)
     # the TCP columns are the FK of the joints, and the motion starts and ends on the first and last point
-    puma = load("puma560")
+    puma = load_robot("puma560")
     np.testing.assert_allclose(table.tcp[:, :3], pose_to_position(puma.fk(table.q))[:, :3], atol=1e-9)
     P = np.loadtxt(pts, delimiter=",", skiprows=1)
     np.testing.assert_allclose(P, doc["points"], atol=1e-8)

@@ -16,7 +16,7 @@ import pytest
 def compiled_kernels():
     from motionstack import JointLimits
     from motionstack.joint import point_to_point, point_to_point_durations
-    from motionstack.robot import load
+    from motionstack.robot import load_robot
 
     lim = JointLimits(velocity=[1.0], acceleration=[2.0], jerk=[10.0])
     point_to_point([0.0], [1.0], limits=lim, v0=[0.5], a0=[0.1], v1=[0.2], a1=[0.0])
@@ -24,6 +24,6 @@ def compiled_kernels():
                              a0=np.zeros((2, 1)))
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        arm = load("arm7")
+        arm = load_robot("arm7")
     arm.ik_numeric(arm.fk(arm.home + 0.05), arm.home)
     arm.ik_numeric_batch(arm.fk(np.array([arm.home + 0.05])), arm.home)

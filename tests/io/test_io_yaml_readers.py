@@ -19,7 +19,7 @@ from motionstack.io.yaml_loader import (
     load_yaml_events,
     read_yaml_file,
 )
-from motionstack.robot import load
+from motionstack.robot import load_robot
 
 READERS = {
     "positions": lambda p: load_positions(p, joint_types=("revolute",) * 6),
@@ -27,7 +27,7 @@ READERS = {
     "limits": lambda p: load_limits(p, 6),
     "jobs": read_jobs,
     "scene": load_scene,
-    "run-scene": lambda p: read_run_scene(p, load("ur5"), robot_name="ur5"),
+    "run-scene": lambda p: read_run_scene(load_robot("ur5"), p, robot_name="ur5"),
     "ros-samples": read_samples_ros,
     "yaml-file": lambda p: read_yaml_file(p, "knots file"),
 }

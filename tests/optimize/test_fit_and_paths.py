@@ -15,7 +15,7 @@ from motionstack.optimize import (
     polishing_points,
     polishing_trajectory,
 )
-from motionstack.robot import load
+from motionstack.robot import load_robot
 from motionstack.spatial import pose_inverse, position_to_pose
 
 
@@ -85,7 +85,7 @@ def test_coordination_by_arc_length_under_motion_laws():
 
 @pytest.fixture(scope="module")
 def puma_knots():
-    arm = load("puma560")
+    arm = load_robot("puma560")
     q = np.array([[-0.45, -0.55, -2.35, 0.3, -0.9, 0.2], [0.45, -0.55, -2.35, -0.3, -0.9, -0.2]])
     return arm, q, arm.fk(q)
 

@@ -10,7 +10,7 @@ from motionstack.optimize import (
     planar3r_example,
     planar3r_objective,
 )
-from motionstack.robot import load
+from motionstack.robot import load_robot
 
 STRAIGHT_LINE_F = 8.4686          # REFERENCE §10 / issue 15
 
@@ -46,7 +46,7 @@ def test_objective_agrees_with_the_robot_model_and_the_ruled_surface(result):
     T = np.tile(np.eye(4), (u.size, 1, 1))
     T[:, :3, :3] = [[0, 1, 0], [-1, 0, 0], [0, 0, 1]]          # rotz(−π/2)
     T[:, :2, 3] = p[:, :2]
-    arm = load("planar3r")
+    arm = load_robot("planar3r")
     q, ok = arm.ik_batch(T).select("up")
     assert ok.all()
     F = np.trapezoid(surf.dA_dt(u) / arm.manipulability(q), u)

@@ -77,8 +77,8 @@ def test_python_constructor_checks():
     with pytest.raises(InvalidInput, match="coordinates, the space has 2"):
         Scene.cspace([[0, 1], [0, 1]], [CBox([0, 0, 0], [1, 1, 1])], [0, 0], [1, 1])
     with pytest.raises(InvalidInput, match="workspace obstacles"):
-        from motionstack.robot import load
-        Scene.arm(load("planar2r"), [CBox([0, 0], [1, 1])], [0, 0], [1, 1])
+        from motionstack.robot import load_robot
+        Scene.arm(load_robot("planar2r"), [CBox([0, 0], [1, 1])], [0, 0], [1, 1])
     with pytest.raises(InvalidInput, match=r"`bounds\[0\]` must have lo < hi"):
         Scene.cspace([[1, 0]], [], [0.5], [0.5])
     with pytest.raises(InvalidInput, match="zero area"):

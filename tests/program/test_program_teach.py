@@ -8,7 +8,7 @@ import pytest
 from motionstack.cli import main
 from motionstack.io import load_positions
 from motionstack.program import JointTarget, PoseTarget
-from motionstack.robot import load
+from motionstack.robot import load_robot
 
 ATOL_M = 1e-8      # m: the file keeps 1e-6 mm
 ATOL_RAD = 1e-8    # rad: the file keeps 1e-6 deg
@@ -31,7 +31,7 @@ def test_teach_records_the_fk_pose_and_configuration(capsys, tmp_path):
                          "--name", "feeder", "--file", str(f))
     assert code == 0, err
     assert "taught `feeder` on puma560" in out and 'config: "W"' in out
-    robot = load("puma560")
+    robot = load_robot("puma560")
     q = np.radians([-40, 10, -150, 0, -40, 0])
     pos = load_positions(f)
     assert list(pos) == ["home", "feeder"] and f.read_text(encoding="utf-8").startswith("# cell 1\n")

@@ -5,9 +5,9 @@ from __future__ import annotations
 import pytest
 from robot_samples import MODELS_WITH_CLOSED_FORM
 
-from motionstack.robot import load
+from motionstack.robot import load_robot
 
 
 @pytest.fixture(scope="session")
 def robots():
-    return {name: load(name) for name in (*MODELS_WITH_CLOSED_FORM, "arm7")}
+    return {name: load_robot(name) for name in (*MODELS_WITH_CLOSED_FORM, "arm7")}

@@ -12,7 +12,7 @@ from typer.testing import CliRunner
 from motionstack import InvalidInput, LimitWarning
 from motionstack.cli.app import app
 from motionstack.limits import JointLimits
-from motionstack.robot import Robot, load
+from motionstack.robot import Robot, load_robot
 from motionstack.robot.assumed_limits import (
     ACCELERATION_CAP_PER_VELOCITY,
     ACCELERATION_PER_VELOCITY,
@@ -28,7 +28,7 @@ def _worst_inertia_by_brute_force(r: Robot, n: int = 4000) -> np.ndarray:
 
 def test_arm7_acceleration_is_effort_over_worst_case_inertia():
     with pytest.warns(LimitWarning, match=r"arm7: assumed joint limits .*acceleration = effort / worst-case joint inertia"):
-        r = load("arm7")
+        r = load_robot("arm7")
     assert r.assumed_limits == ("acceleration", "jerk")
     lim = r.limits
     # an independent sample 8x larger finds (nearly) the same worst-case inertia; joints whose
@@ -71,7 +71,7 @@ def test_fallback_without_effort_or_dynamics(tmp_path):
 
 def test_with_limits_replaces_given_fields_and_clears_assumed():
     with pytest.warns(LimitWarning):
-        r = load("arm7")
+        r = load_robot("arm7")
     given = r.with_limits(JointLimits(acceleration=[5.0] * 7))
     np.testing.assert_array_equal(given.limits.acceleration, [5.0] * 7)
     np.testing.assert_array_equal(given.limits.velocity, r.limits.velocity)       # kept
@@ -87,7 +87,7 @@ def test_builtin_dh_models_assume_nothing():
     for name in ("puma560", "ur5", "planar2r", "planar3r", "scara"):
         with warnings.catch_warnings():
             warnings.simplefilter("error", LimitWarning)
-            assert load(name).assumed_limits == ()
+            assert load_robot(name).assumed_limits == ()
 
 
 def test_cli_robots_shows_assumed_values():
@@ -104,4 +104,4 @@ def test_cli_robots_shows_assumed_values():
 def load_quiet(name: str) -> Robot:
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", LimitWarning)
-        return load(name)
+        return load_robot(name)

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from motionstack.cli import main
-from motionstack.robot import load
+from motionstack.robot import load_robot
 from motionstack.spatial import pose_to_position, position_to_mm_deg
 
 
@@ -52,7 +52,7 @@ def test_fk_warns_outside_limits(capsys):
 
 
 def test_ik_round_trip_every_solution(capsys):
-    puma = load("puma560")
+    puma = load_robot("puma560")
     q = np.array([0.3, 0.6, -1.9, 0.4, 0.8, -0.5])
     x = position_to_mm_deg(pose_to_position(puma.fk(q)))
     code, out, _ = run(capsys, "ik", "--robot", "puma560", "--pose", ",".join(f"{v:.12f}" for v in x),
@@ -85,7 +85,7 @@ def test_ik_table_output(capsys):
     [
         (["ik", "--robot", "ur5", "--pose", "2,0,0,0,0,0"], "lies 1.09283 m outside the workspace"),
         (["fk", "--robot", "ur5", "--q", "1,2"], "`--q` needs 6 comma-separated joint values for ur5, got 2"),
-        (["fk", "--robot", "kuka", "--q", "1"], "unknown robot `name` 'kuka'"),
+        (["fk", "--robot", "kuka", "--q", "1"], "unknown robot 'kuka': not a built-in model"),
         (["ik", "--robot", "ur5", "--pose", "1,2,3"], "`--pose` needs 6 comma-separated values"),
         (["ik", "--robot", "ur5", "--pose", "0.4,0,0.3,0,3,0", "--config", "Q"], "unknown configuration token 'Q'"),
         (["ik", "--robot", "arm7", "--pose", "0.4,0,0.3,0,3,0"], "has no closed-form inverse kinematics"),

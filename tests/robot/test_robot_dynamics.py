@@ -7,7 +7,7 @@ import pytest
 from robot_samples import random_q
 
 from motionstack import InvalidInput
-from motionstack.robot import GRAVITY, DHRow, LinkInertia, Robot, load
+from motionstack.robot import GRAVITY, DHRow, LinkInertia, Robot, load_robot
 from motionstack.spatial import make_pose, rotx
 
 ATOL_TAU = 1e-9    # N·m
@@ -35,7 +35,7 @@ def two_link_torques(q, qd, qdd, m1=1.0, m2=1.0, l1=0.4, l2=0.4, g=GRAVITY):
 @pytest.fixture(scope="module")
 def vertical_2r():
     # Rotate the base so the arm's x–y plane is the world's vertical x–z plane: gravity acts in it.
-    return load("planar2r").with_base(make_pose(rotx(np.pi / 2)))
+    return load_robot("planar2r").with_base(make_pose(rotx(np.pi / 2)))
 
 
 def test_planar2r_inverse_dynamics_equals_closed_form_two_link_equations(vertical_2r):
@@ -96,7 +96,7 @@ def test_massless_link_with_rotational_inertia_counts():
 def test_puma_mass_matrix_matches_robotics_toolbox_values():
     """M(q) row 1 of the PUMA 560 at q = (0.1, 0.7, −1, 0.3, 0.5, −0.2), armature included, as
     computed by Robotics Toolbox for Python 1.5 ``Puma560().inertia(q)`` (run once, copied)."""
-    M = load("puma560").mass_matrix([0.1, 0.7, -1.0, 0.3, 0.5, -0.2])
+    M = load_robot("puma560").mass_matrix([0.1, 0.7, -1.0, 0.3, 0.5, -0.2])
     np.testing.assert_allclose(M[0, :5], [3.4917, -0.5948, -0.1318, 0.0010, -0.0008], atol=6e-5)
 
 
@@ -139,5 +139,5 @@ def test_dynamics_bad_inputs(robots):
         robots["ur5"].inverse_dynamics(np.zeros((3, 6)), np.zeros((2, 6)), np.zeros((3, 6)))
     with pytest.raises(InvalidInput, match=r"`tau` expected shape \(6,\) or \(N, 6\)"):
         robots["ur5"].forward_dynamics(np.zeros(6), np.zeros(6), np.zeros(5))
-    with pytest.raises(InvalidInput, match=r"`armature` of joint 1 must be ≥ 0"):
+    with pytest.raises(InvalidInput, match=r"`armature` of joint 1 \(joint1\) must be ≥ 0"):
         Robot.from_dh([DHRow(a=1.0)], armature=[-1.0])

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import re
+from collections.abc import Sequence
 
 import numpy as np
 import pytest
@@ -163,11 +164,13 @@ def test_property_fk_of_ik_is_identity_on_puma(robots, u):
 # --- unreachable and bad input --------------------------------------------------------
 
 def _assert_no_solution(sols, pattern):
-    """ik() returns no solution and says why; the single-answer form raises that reason."""
+    """ik() returns no solution and says why; the single-answer form raises that reason,
+    and the error carries the result."""
     assert isinstance(sols, IKSolutions) and len(sols) == 0
     assert re.search(pattern, sols.reason), sols.reason
-    with pytest.raises(Unreachable, match=pattern):
+    with pytest.raises(Unreachable, match=pattern) as exc:
         sols.unwrap()
+    assert exc.value.result is sols
 
 
 def test_unreachable_says_how_far(robots):
@@ -225,7 +228,10 @@ def test_no_closed_form_and_bad_pose(robots):
 def test_closed_form_structure_is_checked():
     rows = [DHRow(d=0.672, alpha=np.pi / 2), DHRow(a=0.4318), DHRow(d=0.15, a=0.02, alpha=-np.pi / 2),
             DHRow(d=0.43, alpha=np.pi / 2), DHRow(alpha=-np.pi / 2), DHRow(alpha=0.1)]
-    with pytest.raises(InvalidInput, match=r"needs DH row 5 `alpha` = 0\.0, got 0\.1 — use `ik_numeric`"):
+    with pytest.raises(InvalidInput, match=r"needs DH row 6 `alpha` = 0\.0, got 0\.1 — use `ik_numeric`"):
+        Robot.from_dh(rows, closed_form=Puma)      # rows numbered from 1, like the joints
+    rows[5] = DHRow(alpha=0.1, name="flange_roll")
+    with pytest.raises(InvalidInput, match=r"needs DH row 6 \(flange_roll\) `alpha` = 0\.0, got 0\.1"):
         Robot.from_dh(rows, closed_form=Puma)
 
 
@@ -293,13 +299,13 @@ def test_readme_tour_line_puma_ik_with_config_works():
     assert len(sols) == 0 and "'left down noflip'" in sols.reason and "joint 1 (waist)" in sols.reason
     on_e = puma.ik(T, config="E")
     assert [str(s.config) for s in on_e] == ["right down noflip"] and on_e.reason is None
-    np.testing.assert_array_equal(on_e.unwrap().q, everything[1].q)
+    np.testing.assert_array_equal(on_e.unwrap(), everything[1].q)   # unwrap(): the payload, q
 
 
 def load_puma():
-    from motionstack.robot import load
+    from motionstack.robot import load_robot
 
-    return load("puma560")
+    return load_robot("puma560")
 
 
 @pytest.mark.parametrize("name", MODELS_WITH_CLOSED_FORM)
@@ -320,6 +326,28 @@ def test_ik_with_and_without_config_follow_the_same_rule(robots, name):
 
 
 def test_ik_solutions_requires_reason_exactly_when_empty():
-    with pytest.raises(ValueError, match="reason"):
+    with pytest.raises(InvalidInput, match=r"give a `reason` exactly when there is no solution \(got 0 solutions"):
         IKSolutions([])
     assert repr(IKSolutions([], "far away")) == "IKSolutions([], reason='far away')"
+
+
+def test_ik_solutions_is_an_immutable_sequence_without_truth_value(robots):
+    """Issue 23: a tuple-backed Sequence (not a list), no truth value, unwrap() -> q."""
+    puma = robots["puma560"]
+    q = np.array([0.1, 0.7, -2.0, 0.3, 0.5, -0.2])
+    sols = puma.ik(puma.fk(q))
+    assert isinstance(sols, Sequence) and not isinstance(sols, list)
+    assert isinstance(sols.solutions, tuple) and len(sols) == len(sols.solutions) == 3
+    assert sols[-1] is sols.solutions[-1] and sols[1:] == sols.solutions[1:]
+    assert [s.config for s in reversed(sols)] == [s.config for s in sols.solutions[::-1]]
+    assert sols.index(sols[2]) == 2 and sols[0] in sols
+    with pytest.raises(TypeError, match=r"IKSolutions has no truth value: test `len\(sols\) == 0`"):
+        bool(sols)
+    with pytest.raises(TypeError, match="no truth value"):
+        bool(IKSolutions([], "far away"))
+    with pytest.raises(AttributeError):
+        sols.reason = "changed"   # frozen
+    with pytest.raises((AttributeError, TypeError)):
+        sols.append(sols[0])  # type: ignore[attr-defined]
+    np.testing.assert_allclose(sols.unwrap(), q, atol=SAME_Q_TOL)
+    assert sols.unwrap() is sols[0].q

@@ -106,10 +106,15 @@ def test_unreachable_pose_reports_not_converged_and_unwrap_raises(robots):
     res = r.ik_numeric(make_pose(p=[2.0, 0.0, 0.3]), np.zeros(6), restarts=2)
     assert res.status is IKStatus.NOT_CONVERGED
     assert res.position_error > 0.9
-    with pytest.raises(Unreachable, match="numeric IK did not converge after .* best position error"):
+    with pytest.raises(Unreachable, match="numeric IK did not converge after .* best position error") as exc:
         res.unwrap()
+    assert exc.value.result is res
     with pytest.raises(TypeError, match="no truth value"):
         bool(res.status)
+    with pytest.raises(TypeError, match=r"NumericIKResult has no truth value: test `res.status is IKStatus.CONVERGED`"):
+        bool(res)
+    good = r.ik_numeric(r.fk(r.home), r.home)
+    assert good.unwrap() is good.q      # unwrap(): the payload, the joint vector
 
 
 def test_numeric_ik_is_reproducible(robots):

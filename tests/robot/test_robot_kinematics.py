@@ -9,7 +9,7 @@ from robot_samples import random_q
 
 from motionstack import InvalidInput
 from motionstack.limits import JointLimits
-from motionstack.robot import DHRow, LinkInertia, Robot, load
+from motionstack.robot import DHRow, LinkInertia, Robot, load_robot
 from motionstack.spatial import make_pose, pose_inverse, rotx, roty, rotz
 
 ATOL_M = 1e-12     # m, exact-arithmetic comparisons
@@ -171,13 +171,13 @@ def test_loaded_models_have_limits_and_names(robots):
 # --- bad inputs -----------------------------------------------------------------------
 
 def test_bad_dh_row_names_row_and_field():
-    with pytest.raises(InvalidInput, match=r"DH row 1: `alpha` must be a number, got 'x'"):
+    with pytest.raises(InvalidInput, match=r"DH row 2: `alpha` must be a number, got 'x'"):
         Robot.from_dh([{"a": 0.4}, {"a": 0.4, "alpha": "x"}])
-    with pytest.raises(InvalidInput, match=r"DH row 0: unknown key\(s\) 'lenght'"):
+    with pytest.raises(InvalidInput, match=r"DH row 1: unknown key\(s\) 'lenght'"):
         Robot.from_dh([{"lenght": 0.4}])
-    with pytest.raises(InvalidInput, match=r"DH row 0: unknown `joint` 'spherical'; choose one of: revolute, prismatic"):
+    with pytest.raises(InvalidInput, match=r"DH row 1: unknown `joint` 'spherical'; choose one of: revolute, prismatic"):
         Robot.from_dh([{"a": 0.4, "joint": "spherical"}])
-    with pytest.raises(InvalidInput, match=r"DH row 0 must be a DHRow or a mapping"):
+    with pytest.raises(InvalidInput, match=r"DH row 1 must be a DHRow or a mapping"):
         Robot.from_dh([(0.4, 0.0, 0.0, 0.0)])
     with pytest.raises(InvalidInput, match="at least one DH row"):
         Robot.from_dh([])
@@ -202,7 +202,7 @@ def test_unknown_jacobian_frame(robots):
 
 def test_bad_axes_and_missing_task_space():
     with pytest.raises(InvalidInput, match="unknown axis 'w' in `axes`"):
-        load("ur5").manipulability(np.zeros(6), axes=("x", "w"))
+        load_robot("ur5").manipulability(np.zeros(6), axes=("x", "w"))
     three = Robot.from_dh([DHRow(a=1.0)] * 3)
     with pytest.raises(InvalidInput, match="has 3 joints and no task space: pass `axes=`"):
         three.manipulability(np.zeros(3))
@@ -217,8 +217,8 @@ def test_bad_limits_inertias_and_model_name():
         LinkInertia(mass=-1.0, com=[0, 0, 0], inertia=np.eye(3))
     with pytest.raises(InvalidInput, match="`inertia` must be positive semi-definite"):
         LinkInertia(mass=1.0, com=[0, 0, 0], inertia=-np.eye(3))
-    with pytest.raises(InvalidInput, match="unknown robot `name` 'puma'; choose one of: puma560, ur5"):
-        load("puma")
+    with pytest.raises(InvalidInput, match=r"unknown robot 'puma': not a built-in model \(puma560, ur5, .*arm7\)"):
+        load_robot("puma")
 
 
 def test_bad_base_pose_is_rejected(robots):
@@ -232,11 +232,11 @@ def test_joint_origins_end_at_the_tcp_and_lie_on_the_joint_axes(name):
     """The stick model: the last point is fk's position; each joint origin lies on its axis."""
     import warnings
 
-    from motionstack.robot import load
+    from motionstack.robot import load_robot
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        robot = load(name)
+        robot = load_robot(name)
     rng = np.random.default_rng(4)
     lo, hi = robot.limits.position_min, robot.limits.position_max
     Q = rng.uniform(np.maximum(lo, -3), np.minimum(hi, 3), (20, robot.dof))

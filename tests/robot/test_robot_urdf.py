@@ -11,7 +11,7 @@ import pytest
 from robot_samples import random_q
 
 from motionstack import InvalidInput
-from motionstack.robot import Robot, load, load_robot
+from motionstack.robot import Robot, load_robot
 from motionstack.robot.urdf import bundled_urdf
 
 GOOD_JOINT = """
@@ -125,7 +125,7 @@ def test_not_xml_and_missing_file(tmp_path):
 
 
 def test_load_arm7_by_name():
-    assert load("arm7").name == "arm7"
+    assert load_robot("arm7").name == "arm7"
 
 
 # --- real URDFs (example-robot-data) and the default tip --------------------------------
@@ -211,7 +211,7 @@ def test_two_link_urdf_written_here_matches_dh_and_picks_deepest_leaf(tmp_path):
       <joint name="h" type="fixed"><parent link="l2"/><child link="hand"/><origin xyz="0.4 0 0"/></joint>
       <joint name="m" type="fixed"><parent link="base"/><child link="marker"/></joint>"""
     r = Robot.from_urdf(write(tmp_path, body))
-    dh = load("planar2r")
+    dh = load_robot("planar2r")
     Q = random_q(dh, 30, seed=3)
     np.testing.assert_allclose(r.fk(Q), dh.fk(Q), atol=1e-12)
 
@@ -234,5 +234,8 @@ def test_load_robot_takes_a_name_or_a_urdf_path(tmp_path):
         load_robot("nope")
     with pytest.raises(InvalidInput, match="`tip` and `name` apply to URDF files"):
         load_robot("ur5", tip="tool0")
-    with pytest.raises(InvalidInput, match=r"choose one of: puma560, .*\(a URDF file: `load_robot"):
-        load("my.urdf")
+    with pytest.raises(InvalidInput, match=r"no such URDF file 'my.urdf' \(relative paths start at .*\); "
+                                           r"a built-in model is one of: puma560, .*arm7"):
+        load_robot("my.urdf")
+    with pytest.raises(InvalidInput, match="`source` must be a robot name or a URDF path, got int"):
+        load_robot(5)

@@ -55,7 +55,7 @@ def teach(
     """
     from ..io import save_position
     from ..program import JointTarget, PoseTarget
-    from ..robot.kinematics import violations_summary
+    from ..robot import violations_summary
 
     r = load_robot_options(robot, urdf, tip, limits)
     qv = joint_values("--q", q, r, deg=deg, mm=mm)

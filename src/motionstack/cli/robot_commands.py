@@ -209,7 +209,7 @@ def fk(
            "T": [[round(float(v), 12) for v in row] for row in T], "within_limits": inside,
            "units": {"q": units, "position": _position_units(mm, deg), "T": "m (translation; rotation unitless)"}}
     if not inside:
-        from ..robot.kinematics import violations_summary
+        from ..robot import violations_summary
 
         typer.echo("motionstack: warning: q is outside the joint limits: " + violations_summary(r.limit_violations(qv)),
                    err=True)

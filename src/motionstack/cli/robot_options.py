@@ -101,7 +101,7 @@ def load_robot_options(robot: str | None, urdf: Path | None = None, tip: str | N
     ``--limits`` was applied.
     """
     from ..io import load_limits
-    from ..robot import Robot, load
+    from ..robot import Robot, load_robot
 
     if robot is not None and urdf is not None:
         raise InvalidInput("give either `--robot NAME` or `--urdf FILE`, not both")
@@ -118,7 +118,7 @@ def load_robot_options(robot: str | None, urdf: Path | None = None, tip: str | N
         raise InvalidInput(f"give the robot: `--robot NAME` ({_NAMES}) or `--urdf FILE`")
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", AssumedLimitsWarning)
-        arm = Robot.from_urdf(urdf, tip=tip) if urdf is not None else load(robot if robot is not None else default)
+        arm = Robot.from_urdf(urdf, tip=tip) if urdf is not None else load_robot(robot if robot is not None else default)
     if limits is not None:
         arm = arm.with_limits(load_limits(limits, arm.dof))
     for w in caught:  # the model's own (long) assumed-limits warning is replaced by the line below
@@ -131,7 +131,7 @@ def load_robot_options(robot: str | None, urdf: Path | None = None, tip: str | N
 
 def warn_assumed_limits(robot: Robot) -> None:
     """One short :class:`~motionstack.LimitWarning` line: which limits of ``robot`` are assumed, how to give them."""
-    from ..robot.assumed_limits import assumed_limits_summary
+    from ..robot import assumed_limits_summary
 
     warnings.warn(f"{assumed_limits_summary(robot.name, robot.assumed_limits)} — give them with `--limits FILE` "
                   "(`motionstack robots --help`)", LimitWarning, stacklevel=2)

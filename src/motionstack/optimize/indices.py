@@ -127,8 +127,8 @@ def performance_indices(robot: Robot, q: ArrayLike, qd: ArrayLike | None = None,
     Examples
     --------
     >>> import numpy as np
-    >>> from motionstack.robot import load
-    >>> arm = load("planar3r")
+    >>> from motionstack.robot import load_robot
+    >>> arm = load_robot("planar3r")
     >>> ix = performance_indices(arm, [[0.0, np.pi / 2, -np.pi / 2]])
     >>> round(float(ix.manipulability[0]), 12)      # l1·l2·|sin θ2|
     0.16

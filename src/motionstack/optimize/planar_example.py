@@ -13,7 +13,7 @@ b0 = 0.2, Σ a_i = 0.4, Σ b_i = 0.2 and the singularity guard |sin θ2| ≥ ε 
 The end constraints are eliminated exactly (:class:`~.curves.KnotInterpolation`), the
 objective and its gradient are analytic (64-point Gauss–Legendre), and the optimum is
 re-evaluated independently: F by adaptive quadrature, W and the condition index along
-the path by the robot model (``motionstack.robot.load('planar3r')``, closed-form IK).
+the path by the robot model (``motionstack.robot.load_robot('planar3r')``, closed-form IK).
 The straight line has F = 8.4686.
 """
 
@@ -25,7 +25,7 @@ import numpy as np
 from scipy.integrate import quad
 
 from ..cartesian import PoseRuledSurface
-from ..robot import Robot, load
+from ..robot import Robot, load_robot
 from ..spatial import rotz
 from ..validation import FloatArray
 from .curves import CurveBasis, KnotInterpolation, LinearCurve
@@ -225,7 +225,7 @@ def planar3r_example(*, order: int = 6, method: str = "slsqp", starts: int = 20,
     c = interp.coefficients(out.z)
     F, err = planar3r_objective(c)
     baseline = planar3r_objective(interp.particular)[0]
-    arm = load("planar3r")
+    arm = load_robot("planar3r")
     chk = _robot_check(arm, c)
     u = np.linspace(0.0, 1.0, 2001)
     s_min = float(_sin2(np.polynomial.polynomial.polyval(u, c[0]), np.polynomial.polynomial.polyval(u, c[1]))[0].min())

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..robot import load
+from ..robot import load_robot
 from ..validation import FloatArray
 from .pose_optimization import optimize_pose_trajectory
 from .results import OptimizationResult
@@ -34,7 +34,7 @@ TORCH_LENGTH = 0.15
 
 def welding_knots() -> FloatArray:
     """The three knot poses (3, 4, 4), m."""
-    return load("puma560").fk(WELD_CONFIGURATIONS)
+    return load_robot("puma560").fk(WELD_CONFIGURATIONS)
 
 
 def puma_welding_example(*, order: int = 5, free: str = "position", method: str = "slsqp", starts: int = 4,
@@ -44,7 +44,7 @@ def puma_welding_example(*, order: int = 5, free: str = "position", method: str 
     ``free='position'`` (default) optimises the tool point and keeps the SLERP torch axis
     of the reference, so the comparison isolates the path; ``'pose'`` frees the axis too.
     """
-    robot = load("puma560")
+    robot = load_robot("puma560")
     return optimize_pose_trajectory(
         robot, welding_knots(), duration=WELD_DURATION, order=order, objective="surface", free=free,
         axis_length=TORCH_LENGTH, constraints=("position", "velocity", "acceleration", "torque", "singularity"),

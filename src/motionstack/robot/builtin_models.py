@@ -5,8 +5,8 @@ singularities (:attr:`Robot.home`).
 
 Every number carries its source in a comment. Where no published value exists the
 number is marked **assumed** — a plausible nominal value, to be replaced by the
-integrator's data before it is relied on. Models are built on demand by :func:`load`
-(nothing is computed at import).
+integrator's data before it is relied on. Models are built on demand by
+:func:`~motionstack.robot.load_robot` (nothing is computed at import).
 """
 
 from __future__ import annotations
@@ -15,7 +15,6 @@ from collections.abc import Callable
 
 import numpy as np
 
-from ..errors import InvalidInput
 from ..limits import JointLimits
 from .closed_form import PlanarThreeLink, PlanarTwoLink, Puma, Scara, UniversalRobot
 from .dh import DHRow
@@ -23,7 +22,7 @@ from .inertia import LinkInertia
 from .robot import Robot
 from .urdf import bundled_urdf
 
-__all__ = ["MODEL_NAMES", "load"]
+__all__ = ["ROBOT_NAMES"]
 
 _DEG = np.pi / 180.0
 
@@ -188,49 +187,28 @@ def _scara() -> Robot:
                          closed_form=Scara, home=home, description="SCARA, Adept Cobra 600 geometry")
 
 
+def _arm7() -> Robot:
+    """The 7-DOF URDF test arm shipped in ``motionstack/robot/data/arm7.urdf``."""
+    # Home: shoulder 30° forward, elbow −90°, wrist 60° (its zero pose is stretched
+    # straight up, a singularity): condition index of the pose Jacobian 0.12.
+    return Robot.from_urdf(bundled_urdf("arm7.urdf"), name="arm7",
+                           home=[0.0, np.pi / 6, 0.0, -np.pi / 2, 0.0, np.pi / 3, 0.0])
+
+
 _BUILDERS: dict[str, Callable[[], Robot]] = {
     "puma560": _puma560,
     "ur5": _ur5,
     "planar2r": lambda: _planar(2),
     "planar3r": lambda: _planar(3),
     "scara": _scara,
+    "arm7": _arm7,
 }
 
-#: Names accepted by :func:`load`.
-MODEL_NAMES: tuple[str, ...] = tuple(_BUILDERS)
+#: Every built-in robot name :func:`~motionstack.robot.load_robot` accepts: the DH models
+#: and the bundled URDF arm ``arm7``.
+ROBOT_NAMES: tuple[str, ...] = tuple(_BUILDERS)
 
 
-def load(name: str) -> Robot:
-    """A built-in robot model by name.
-
-    Parameters
-    ----------
-    name : {'puma560', 'ur5', 'planar2r', 'planar3r', 'scara', 'arm7'}
-        ``arm7`` is the 7-DOF URDF test arm shipped in ``motionstack/robot/data``.
-
-    Returns
-    -------
-    Robot
-        A new model (nothing is cached).
-
-    Raises
-    ------
-    InvalidInput
-        An unknown name (the message lists the names; URDF files load with
-        :func:`motionstack.robot.load_robot` or :meth:`Robot.from_urdf`).
-
-    Examples
-    --------
-    >>> from motionstack.robot import load
-    >>> load("puma560").dof
-    6
-    """
-    if name == "arm7":
-        # Home: shoulder 30° forward, elbow −90°, wrist 60° (its zero pose is stretched
-        # straight up, a singularity): condition index of the pose Jacobian 0.12.
-        return Robot.from_urdf(bundled_urdf("arm7.urdf"), name="arm7",
-                               home=[0.0, np.pi / 6, 0.0, -np.pi / 2, 0.0, np.pi / 3, 0.0])
-    if not isinstance(name, str) or name not in _BUILDERS:
-        raise InvalidInput(f"unknown robot `name` {name!r}; choose one of: {', '.join((*MODEL_NAMES, 'arm7'))} "
-                           "(a URDF file: `load_robot(path, tip=...)`)")
+def _build_builtin(name: str) -> Robot:
+    """A new built-in model (nothing is cached); ``name`` is one of :data:`ROBOT_NAMES`."""
     return _BUILDERS[name]()

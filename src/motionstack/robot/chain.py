@@ -57,7 +57,9 @@ class KinematicChain:
             )
         for k, t in enumerate(self.joint_types):
             if t not in JOINT_TYPES:
-                raise InvalidInput(f"unknown joint type {t!r} of joint {k}; choose one of: {', '.join(JOINT_TYPES)}")
+                label = f" ({self.joint_names[k]})" if k < len(self.joint_names) else ""
+                raise InvalidInput(f"unknown joint type {t!r} of joint {k + 1}{label}; "
+                                   f"choose one of: {', '.join(JOINT_TYPES)}")
         for arr in (self.between, self.link_frames):
             arr.setflags(write=False)
         rev = np.array([t == "revolute" for t in self.joint_types], dtype=bool)

@@ -128,8 +128,9 @@ def _check_pattern(kind: str, rows: tuple[DHRow, ...], pattern: list[dict[str, f
             got = getattr(row, key)
             ok = got == val if isinstance(val, str) else abs(got - val) < 1e-12
             if not ok:
+                label = f" ({row.name})" if row.name else ""
                 raise InvalidInput(
-                    f"the {kind} closed-form solver needs DH row {i} `{key}` = {val!r}, "
+                    f"the {kind} closed-form solver needs DH row {i + 1}{label} `{key}` = {val!r}, "
                     f"got {got!r} — use `ik_numeric` for this robot"
                 )
 
@@ -145,7 +146,7 @@ class ClosedFormSolver(ABC):
     full_pose: bool = True
 
     @abstractmethod
-    def solve(self, T_base_tcp: FloatArray, tool: FloatArray, near: FloatArray | None = None) -> RawIK:
+    def solve(self, T_base_tcp: FloatArray, tool: FloatArray, *, near: FloatArray | None = None) -> RawIK:
         """All branches for target TCP poses (N, 4, 4) in the chain base frame.
 
         ``near`` (N, dof), optional, resolves joints that a singular pose leaves free.
@@ -198,7 +199,7 @@ class PlanarTwoLink(ClosedFormSolver):
         tx, ty = tool[0, 3], tool[1, 3]
         return float(np.hypot(self.l2 + tx, ty)), float(np.arctan2(ty, self.l2 + tx))
 
-    def solve(self, T_base_tcp: FloatArray, tool: FloatArray, near: FloatArray | None = None) -> RawIK:
+    def solve(self, T_base_tcp: FloatArray, tool: FloatArray, *, near: FloatArray | None = None) -> RawIK:
         """Every branch for N target poses in the chain base frame (see :meth:`ClosedFormSolver.solve`)."""
         L2, psi = self._link2(tool)
         p = T_base_tcp[:, :3, 3]
@@ -241,7 +242,7 @@ class PlanarThreeLink(ClosedFormSolver):
         _check_pattern(cls.family, rows, [{"alpha": 0.0, "d": 0.0, "theta": 0.0, "joint": "revolute"}] * 3)
         return cls(rows[0].a, rows[1].a, rows[2].a)
 
-    def solve(self, T_base_tcp: FloatArray, tool: FloatArray, near: FloatArray | None = None) -> RawIK:
+    def solve(self, T_base_tcp: FloatArray, tool: FloatArray, *, near: FloatArray | None = None) -> RawIK:
         """Every branch for N target poses in the chain base frame (see :meth:`ClosedFormSolver.solve`)."""
         F = T_base_tcp @ _inv(tool)
         phi, tilt = _planar_orientation(F, down=False)
@@ -283,7 +284,7 @@ class Scara(ClosedFormSolver):
         ])
         return cls(rows[0].a, rows[1].a, rows[0].d)
 
-    def solve(self, T_base_tcp: FloatArray, tool: FloatArray, near: FloatArray | None = None) -> RawIK:
+    def solve(self, T_base_tcp: FloatArray, tool: FloatArray, *, near: FloatArray | None = None) -> RawIK:
         """Every branch for N target poses in the chain base frame (see :meth:`ClosedFormSolver.solve`)."""
         F = T_base_tcp @ _inv(tool)
         psi, tilt = _planar_orientation(F, down=True)
@@ -354,7 +355,7 @@ class Puma(ClosedFormSolver):
         ])
         return cls(rows[0].d, rows[1].a, rows[2].a, rows[2].d, rows[3].d, rows[5].d)
 
-    def solve(self, T_base_tcp: FloatArray, tool: FloatArray, near: FloatArray | None = None) -> RawIK:
+    def solve(self, T_base_tcp: FloatArray, tool: FloatArray, *, near: FloatArray | None = None) -> RawIK:
         """Every branch for N target poses in the chain base frame (see :meth:`ClosedFormSolver.solve`)."""
         F = T_base_tcp @ _inv(tool)
         w = F[:, :3, 3] - self.d6 * F[:, :3, 2]
@@ -431,7 +432,7 @@ class UniversalRobot(ClosedFormSolver):
         ])
         return cls(rows[0].d, rows[1].a, rows[2].a, rows[3].d, rows[4].d, rows[5].d)
 
-    def solve(self, T_base_tcp: FloatArray, tool: FloatArray, near: FloatArray | None = None) -> RawIK:
+    def solve(self, T_base_tcp: FloatArray, tool: FloatArray, *, near: FloatArray | None = None) -> RawIK:
         """Every branch for N target poses in the chain base frame (see :meth:`ClosedFormSolver.solve`)."""
         F = T_base_tcp @ _inv(tool)
         N = F.shape[0]

@@ -55,6 +55,7 @@ class DHRow:
 
 
 def _row(index: int, row: Any) -> DHRow:
+    """Row ``index`` (from 1, as the joints are numbered) of a DH table, validated."""
     if isinstance(row, DHRow):
         values = {f: getattr(row, f) for f in _FIELDS}
         joint, name = row.joint, row.name
@@ -118,10 +119,10 @@ def parse_rows(rows: Sequence[Any]) -> tuple[DHRow, ...]:
         raise InvalidInput(f"`rows` must be a sequence of DH rows, got {type(rows).__name__}")
     if len(rows) == 0:
         raise InvalidInput("`rows` must hold at least one DH row, got an empty table")
-    return tuple(_row(i, r) for i, r in enumerate(rows))
+    return tuple(_row(i, r) for i, r in enumerate(rows, start=1))
 
 
-def chain_from_dh(rows: Sequence[Any], convention: str = "standard") -> KinematicChain:
+def chain_from_dh(rows: Sequence[Any], *, convention: str = "standard") -> KinematicChain:
     """Normal-form chain of a DH table.
 
     Parameters
@@ -133,7 +134,7 @@ def chain_from_dh(rows: Sequence[Any], convention: str = "standard") -> Kinemati
     Raises
     ------
     InvalidInput
-        A row is malformed (the message names the row index and field), or the
+        A row is malformed (the message names the row, from 1, and the field), or the
         convention is unknown.
     """
     check_choice("convention", convention, DH_CONVENTIONS)

@@ -97,8 +97,8 @@ class DynamicsMethods(JointArguments):
         Examples
         --------
         >>> import numpy as np
-        >>> from motionstack.robot import load
-        >>> tau = load("planar2r").inverse_dynamics([0.0, 0.0], [0.0, 0.0], [1.0, 0.0])
+        >>> from motionstack.robot import load_robot
+        >>> tau = load_robot("planar2r").inverse_dynamics([0.0, 0.0], [0.0, 0.0], [1.0, 0.0])
         >>> bool(np.isclose(tau[0], 1 / 3 * 0.4**2 + 0.4**2 / 12 + 0.6**2))   # rods, about joint 1
         True
         """

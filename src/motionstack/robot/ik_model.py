@@ -58,8 +58,8 @@ class IKModel:
 
     Examples
     --------
-    >>> from motionstack.robot import load
-    >>> model = IKModel.from_robot(load("ur5"))
+    >>> from motionstack.robot import load_robot
+    >>> model = IKModel.from_robot(load_robot("ur5"))
     >>> model.dof, model.between.shape
     (6, (7, 4, 4))
     """
@@ -92,7 +92,7 @@ class IKModel:
         bad = np.isnan(lo) | np.isnan(hi) | (lo > hi)
         if bad.any():
             i = int(np.flatnonzero(bad)[0])
-            raise InvalidInput(f"IKModel: joint {i + 1} limits [{lo[i]}, {hi[i]}] are not an interval")
+            raise InvalidInput(f"IKModel: joint {i + 1} ({names[i]}) limits [{lo[i]}, {hi[i]}] are not an interval")
         chain = KinematicChain(between, np.broadcast_to(np.eye(4), (n, 4, 4)).copy(),
                                tuple(self.joint_types), names)   # validates the joint types
         finite = np.isfinite(lo) & np.isfinite(hi)

@@ -3,12 +3,13 @@
 from __future__ import annotations
 
 import enum
-from collections.abc import Iterable
+from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
+from typing import overload
 
 import numpy as np
 
-from ..errors import Unreachable
+from ..errors import InvalidInput, Unreachable
 from ..validation import FloatArray
 from .configuration import Configuration
 
@@ -50,8 +51,9 @@ class IKSolution:
                 f"position_error={self.position_error:.2e})")
 
 
-class IKSolutions(list):
-    """The closed-form solutions of one pose (a list of :class:`IKSolution`), and why if none.
+@dataclass(frozen=True, slots=True, eq=False, init=False)
+class IKSolutions(Sequence[IKSolution]):
+    """The closed-form solutions of one pose (an immutable sequence of :class:`IKSolution`), and why if none.
 
     What :meth:`Robot.ik <motionstack.robot.Robot.ik>` returns, with or without ``config``:
     the solutions that exist, possibly none. An empty result carries the ``reason`` (the
@@ -59,50 +61,86 @@ class IKSolutions(list):
     or every solution violates the joint limits — with the violations);
     :meth:`unwrap` is the single-answer form that raises it.
 
+    It has no truth value (``if sols:`` raises :class:`TypeError`): test
+    ``len(sols) == 0`` or ``sols.reason is not None``, or call :meth:`unwrap`.
+
     Parameters
     ----------
     solutions : iterable of IKSolution
-        In the solver's configuration order.
+        In the solver's configuration order (kept as a tuple).
     reason : str, optional
         Why there is no solution; required exactly when ``solutions`` is empty.
 
+    Attributes
+    ----------
+    solutions : tuple of IKSolution
+    reason : str or None
+
+    Raises
+    ------
+    InvalidInput
+        ``reason`` is given with solutions, or missing without any.
+
     Examples
     --------
-    >>> from motionstack.robot import load
+    >>> from motionstack.robot import load_robot
     >>> from motionstack.spatial import make_pose
-    >>> sols = load("planar2r").ik(make_pose(p=[1.0, 0.0, 0.0]))
+    >>> sols = load_robot("planar2r").ik(make_pose(p=[1.0, 0.0, 0.0]))
     >>> len(sols), sols.reason
     (0, 'pose is unreachable for planar2r: it lies 0.2 m outside the workspace (position [1.0, 0.0, 0.0] m in the world)')
     """
 
-    __slots__ = ("reason",)
+    solutions: tuple[IKSolution, ...]
+    reason: str | None
 
     def __init__(self, solutions: Iterable[IKSolution] = (), reason: str | None = None) -> None:
-        super().__init__(solutions)
-        if (reason is None) == (len(self) == 0):
-            raise ValueError("IKSolutions: give a `reason` exactly when there is no solution")
-        self.reason = reason
+        sols = tuple(solutions)
+        if (reason is None) == (len(sols) == 0):
+            raise InvalidInput("IKSolutions: give a `reason` exactly when there is no solution "
+                               f"(got {len(sols)} solutions and reason={reason!r})")
+        object.__setattr__(self, "solutions", sols)
+        object.__setattr__(self, "reason", reason)
 
-    def unwrap(self) -> IKSolution:
-        """The first solution (in the solver's configuration order).
+    @overload
+    def __getitem__(self, index: int) -> IKSolution: ...
+    @overload
+    def __getitem__(self, index: slice) -> tuple[IKSolution, ...]: ...
+
+    def __getitem__(self, index: int | slice) -> IKSolution | tuple[IKSolution, ...]:
+        return self.solutions[index]
+
+    def __len__(self) -> int:
+        return len(self.solutions)
+
+    def __iter__(self) -> Iterator[IKSolution]:
+        return iter(self.solutions)
+
+    def __bool__(self) -> bool:
+        raise TypeError("IKSolutions has no truth value: test `len(sols) == 0` (then `sols.reason` says why) "
+                        "or call `sols.unwrap()` for the first solution's `q`")
+
+    def unwrap(self) -> FloatArray:
+        """The joint vector ``q`` of the first solution (in the solver's configuration order).
 
         Returns
         -------
-        IKSolution
+        ndarray, shape (dof,)
+            Joint positions, rad (m for prismatic joints); ``sols[0].q``. The whole first
+            solution (its configuration, residuals) is ``sols[0]``.
 
         Raises
         ------
         Unreachable
-            There is none; the message is :attr:`reason`.
+            There is none; the message is :attr:`reason` and ``error.result`` is this result.
         """
-        if not self:
-            raise Unreachable(self.reason)
-        return self[0]
+        if not self.solutions:
+            raise Unreachable(str(self.reason), result=self)
+        return self.solutions[0].q
 
     def __repr__(self) -> str:
-        if not self:
+        if not self.solutions:
             return f"IKSolutions([], reason={self.reason!r})"
-        return "IKSolutions([" + ", ".join(repr(s) for s in self) + "])"
+        return "IKSolutions([" + ", ".join(repr(s) for s in self.solutions) + "])"
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -185,18 +223,33 @@ class NumericIKResult:
     iterations: int
     restarts: int
 
+    def __bool__(self) -> bool:
+        raise TypeError("NumericIKResult has no truth value: test `res.status is IKStatus.CONVERGED` "
+                        "or call `res.unwrap()` for `q`")
+
     def unwrap(self) -> FloatArray:
-        """``q`` if converged, else raise :class:`~motionstack.Unreachable` carrying this result."""
+        """The joint vector ``q`` of a converged solve.
+
+        Returns
+        -------
+        ndarray, shape (dof,)
+            Joint positions, rad (m for prismatic joints).
+
+        Raises
+        ------
+        Unreachable
+            The solve did not converge; ``error.result`` is this result (its ``q`` is the
+            best configuration found).
+        """
         if self.status is IKStatus.CONVERGED:
             return self.q
-        err = Unreachable(
+        raise Unreachable(
             f"numeric IK did not converge after {self.iterations} iterations and "
             f"{self.restarts} restarts: best position error {self.position_error:.3g} m, "
             f"orientation error {self.orientation_error:.3g} rad — the pose may be outside "
-            "the workspace or the joint limits; try another `q_seed` or more `restarts`"
+            "the workspace or the joint limits; try another `q_seed` or more `restarts`",
+            result=self,
         )
-        err.result = self  # type: ignore[attr-defined]
-        raise err
 
 
 @dataclass(frozen=True, slots=True, eq=False)

@@ -115,7 +115,7 @@ def closed_form_batch(
     """
     N = T_world_tcp.shape[0]
     hint = None if near is None else np.broadcast_to(near[:, 0, :], (N, revolute.shape[0]))
-    raw = solver.solve(pose_inverse(base) @ T_world_tcp, np.asarray(tool), hint)
+    raw = solver.solve(pose_inverse(base) @ T_world_tcp, np.asarray(tool), near=hint)
     q = fit_turns(raw.q, revolute, limits, near)
     within = limits.within_position(q, tol=LIMIT_TOL).all(axis=-1)
     batch = IKBatch(q=q, configs=solver.configs, reachable=raw.reachable, within_limits=within,
@@ -320,8 +320,8 @@ class InverseKinematicsMethods(JointArguments):
         Examples
         --------
         >>> import numpy as np
-        >>> from motionstack.robot import load
-        >>> puma = load("puma560")
+        >>> from motionstack.robot import load_robot
+        >>> puma = load_robot("puma560")
         >>> batch = puma.ik_batch(puma.fk(np.zeros((5, 6)) + [0.1, 0.7, -2.0, 0.3, 0.5, -0.2]))
         >>> batch.q.shape
         (5, 8, 6)
@@ -335,14 +335,14 @@ class InverseKinematicsMethods(JointArguments):
         near_arr = self._near(near, Tw.shape[0])
         return closed_form_batch(solver, Tw, self._base, self._tool, self._limits, self._chain.revolute, near_arr)[0]
 
-    def ik(self, T: ArrayLike, config: str | Configuration | None = None, *,
+    def ik(self, T: ArrayLike, *, config: str | Configuration | None = None,
            near: ArrayLike | None = None) -> IKSolutions:
         """Closed-form inverse kinematics: every solution of one pose within the limits.
 
         One rule, with or without ``config``: the solutions that exist are returned,
         possibly none, and an empty result says why (``.reason``); nothing is raised for
         a pose without solutions. ``ik(T, ...).unwrap()`` is the single-answer form: the
-        first solution, or :class:`~motionstack.Unreachable` with the reason.
+        first solution's ``q``, or :class:`~motionstack.Unreachable` with the reason.
 
         Parameters
         ----------
@@ -357,7 +357,7 @@ class InverseKinematicsMethods(JointArguments):
         Returns
         -------
         IKSolutions
-            A list of :class:`IKSolution` in the order of the solver's configurations
+            An immutable sequence of :class:`IKSolution` (no truth value) in the order of the solver's configurations
             (right/left × up/down × noflip/flip); out-of-limit solutions are dropped;
             solutions at a singularity are kept and flagged ``singular=True``. When it is
             empty, ``reason`` says whether the pose is outside the workspace (and by how
@@ -371,16 +371,18 @@ class InverseKinematicsMethods(JointArguments):
 
         Examples
         --------
-        >>> from motionstack.robot import load
-        >>> puma = load("puma560")
+        >>> from motionstack.robot import load_robot
+        >>> puma = load_robot("puma560")
         >>> T = puma.fk([0.1, 0.7, -2.0, 0.3, 0.5, -0.2])
         >>> [str(s.config) for s in puma.ik(T, config="E")]
         ['right down noflip']
         >>> none = puma.ik(T, config="S")                 # left shoulder: out of joint 1's range
         >>> len(none), none.reason.split(" — ")[0]
         (0, "pose is reachable by puma560 but every solution in configuration 'left up noflip' violates the joint limits")
-        >>> puma.ik(T, config="E").unwrap().config.pdl2
+        >>> puma.ik(T, config="E")[0].config.pdl2
         'E'
+        >>> puma.ik(T).unwrap().round(6).tolist()     # the single answer: the first solution's q
+        [0.1, 0.7, -2.0, 0.3, 0.5, -0.2]
         """
         solver = self._require_solver()
         Tw = self._one_pose(T)
@@ -409,7 +411,7 @@ class InverseKinematicsMethods(JointArguments):
 
     @staticmethod
     def _one_pose(T: ArrayLike) -> FloatArray:
-        return numeric_ik.as_one_pose(T, " — use `ik_batch` for many")
+        return numeric_ik.as_one_pose(T, hint=" — use `ik_batch` for many")
 
     def ik_numeric(self, T: ArrayLike, q_seed: ArrayLike, **options: Any) -> NumericIKResult:
         """Numeric inverse kinematics (damped least squares / CLIK) of one pose.

@@ -33,6 +33,7 @@ __all__ = [
     "limit_violations",
     "manipulability",
     "sampled_reach",
+    "violations_summary",
 ]
 
 #: Names of the rows of a Jacobian / twist, in order: ``[v; ω]``.
@@ -160,10 +161,29 @@ def limit_violations(q: FloatArray, limits: JointLimits, joint_names: Sequence[s
     return out
 
 
-def violations_summary(violations: Sequence[str], shown: int = 3) -> str:
+def violations_summary(violations: Sequence[str], *, shown: int = 3) -> str:
     """The first ``shown`` of :func:`limit_violations`'s lines joined, and how many more.
 
-    A message stays one short line however many joints are out of range.
+    A message stays one short line however many joints are out of range; each line names
+    its joint from 1, with the joint's name.
+
+    Parameters
+    ----------
+    violations : sequence of str
+        The lines of :func:`limit_violations` (or :meth:`Robot.limit_violations
+        <motionstack.robot.Robot.limit_violations>`).
+    shown : int, optional
+        How many lines to quote (default 3).
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> violations_summary(["joint 1 (a) = 4 > max 3.14", "joint 2 (b) = 4 > max 3.14",
+    ...                     "joint 5 (e) = -4 < min -3.14", "joint 6 (f) = 4 > max 3.14"])
+    'joint 1 (a) = 4 > max 3.14; joint 2 (b) = 4 > max 3.14; joint 5 (e) = -4 < min -3.14; and 1 more joint'
     """
     text = "; ".join(violations[:shown])
     rest = len(violations) - shown
@@ -225,8 +245,8 @@ class KinematicsMethods(JointArguments):
 
         Examples
         --------
-        >>> from motionstack.robot import load
-        >>> T = load("planar2r").fk([0.0, 0.0])
+        >>> from motionstack.robot import load_robot
+        >>> T = load_robot("planar2r").fk([0.0, 0.0])
         >>> T[:3, 3].round(12).tolist()
         [0.8, 0.0, 0.0]
         """
@@ -249,15 +269,15 @@ class KinematicsMethods(JointArguments):
 
         Examples
         --------
-        >>> from motionstack.robot import load
-        >>> load("planar2r").joint_origins([0.0, 0.0]).round(12).tolist()
+        >>> from motionstack.robot import load_robot
+        >>> load_robot("planar2r").joint_origins([0.0, 0.0]).round(12).tolist()
         [[0.0, 0.0, 0.0], [0.4, 0.0, 0.0], [0.8, 0.0, 0.0]]
         """
         Q, single = self._q("q", q)
         P = self._eff.joint_origins(Q)
         return P[0] if single else P
 
-    def jacobian(self, q: ArrayLike, frame: JacobianFrame = "world") -> FloatArray:
+    def jacobian(self, q: ArrayLike, *, frame: JacobianFrame = "world") -> FloatArray:
         """Geometric Jacobian of the TCP, rows ``[v; ω]`` (m/s and rad/s per joint rate).
 
         Parameters
@@ -279,8 +299,8 @@ class KinematicsMethods(JointArguments):
 
         Examples
         --------
-        >>> from motionstack.robot import load
-        >>> load("planar2r").jacobian([0.0, 0.0])[1].round(12).tolist()   # ∂y/∂q
+        >>> from motionstack.robot import load_robot
+        >>> load_robot("planar2r").jacobian([0.0, 0.0])[1].round(12).tolist()   # ∂y/∂q
         [0.8, 0.4]
         """
         check_choice("frame", frame, JACOBIAN_FRAMES)

@@ -6,23 +6,21 @@ import os
 from pathlib import Path
 
 from ..errors import InvalidInput
-from .builtin_models import MODEL_NAMES, load
+from .builtin_models import ROBOT_NAMES, _build_builtin
 from .robot import Robot
 
-__all__ = ["ROBOT_NAMES", "load_robot"]
-
-#: Every name :func:`load` accepts: the DH models and the bundled URDF arm ``arm7``.
-ROBOT_NAMES: tuple[str, ...] = (*MODEL_NAMES, "arm7")
+__all__ = ["load_robot"]
 
 
 def load_robot(source: str | os.PathLike[str], *, tip: str | None = None, name: str | None = None) -> Robot:
-    """A built-in model by name, or a robot read from a URDF file.
+    """A built-in model by name, or a robot read from a URDF file: the one way to load a robot.
 
     Parameters
     ----------
     source : str or path-like
         A name from :data:`ROBOT_NAMES` (``puma560``, ``ur5``, ``planar2r``, ``planar3r``,
-        ``scara``, ``arm7``) or the path of a ``.urdf`` file.
+        ``scara``, ``arm7``; ``arm7`` is the 7-DOF URDF test arm shipped in
+        ``motionstack/robot/data``) or the path of a ``.urdf`` file.
     tip : str, optional
         URDF only: the flange link (default: the obvious tool frame, see
         :func:`motionstack.robot.urdf.read_urdf`).
@@ -32,12 +30,14 @@ def load_robot(source: str | os.PathLike[str], *, tip: str | None = None, name: 
     Returns
     -------
     Robot
+        A new model (nothing is cached).
 
     Raises
     ------
     InvalidInput
         ``source`` is neither a built-in name nor an existing file (the message lists the
         names), ``tip``/``name`` are given with a built-in name, or the URDF is malformed.
+        Joints in its messages are numbered from 1, with their names.
 
     Examples
     --------
@@ -51,13 +51,17 @@ def load_robot(source: str | os.PathLike[str], *, tip: str | None = None, name: 
     if isinstance(source, str) and source in ROBOT_NAMES:
         if tip is not None or name is not None:
             raise InvalidInput(f"`tip` and `name` apply to URDF files, not to the built-in model {source!r}")
-        return load(source)
+        return _build_builtin(source)
     if not isinstance(source, (str, os.PathLike)):
         raise InvalidInput(f"`source` must be a robot name or a URDF path, got {type(source).__name__}")
-    path = Path(os.fspath(source))
+    text = os.fspath(source)
+    path = Path(text)
     if not path.is_file():
+        if path.suffix.lower() == ".urdf" or "/" in text or os.sep in text:
+            raise InvalidInput(f"no such URDF file {text!r} (relative paths start at {os.getcwd()!r}); "
+                               f"a built-in model is one of: {', '.join(ROBOT_NAMES)}")
         raise InvalidInput(
-            f"unknown robot {os.fspath(source)!r}: not a built-in model ({', '.join(ROBOT_NAMES)}) "
+            f"unknown robot {text!r}: not a built-in model ({', '.join(ROBOT_NAMES)}) "
             "and no such URDF file"
         )
     return Robot.from_urdf(path, tip=tip, name=name)

@@ -73,7 +73,7 @@ _STATUS = (IKStatus.CONVERGED, IKStatus.NOT_CONVERGED)
 _isfinite = math.isfinite
 
 
-def as_one_pose(T: ArrayLike, hint: str = "") -> np.ndarray:
+def as_one_pose(T: ArrayLike, *, hint: str = "") -> np.ndarray:
     """``T`` validated as one pose (4, 4), C-contiguous float64: a cheap check, else ``as_pose``.
 
     The fast check accepts only what :func:`~motionstack.spatial.as_pose` accepts (finite,
@@ -205,8 +205,8 @@ def solve(
     Examples
     --------
     >>> import numpy as np
-    >>> from motionstack.robot import load
-    >>> ur5 = load("ur5")
+    >>> from motionstack.robot import load_robot
+    >>> ur5 = load_robot("ur5")
     >>> q = np.array([0.3, -1.2, 1.4, -0.5, 1.1, 0.2])
     >>> res = solve(IKModel.from_robot(ur5), ur5.fk(q), q + 0.05)
     >>> res.status.value, bool(np.abs(res.q - q).max() < 1e-8)
@@ -422,8 +422,8 @@ def solve_batch(
     Examples
     --------
     >>> import numpy as np
-    >>> from motionstack.robot import load
-    >>> ur5 = load("ur5")
+    >>> from motionstack.robot import load_robot
+    >>> ur5 = load_robot("ur5")
     >>> Q = np.array([[0.3, -1.2, 1.4, -0.5, 1.1, 0.2], [1.0, -0.7, 0.9, 0.4, -1.2, 2.0]])
     >>> batch = solve_batch(IKModel.from_robot(ur5), ur5.fk(Q), Q + 0.05)
     >>> batch.success_rate, bool(np.abs(batch.q - Q).max() < 1e-8)

@@ -50,7 +50,8 @@ _LIMIT_FIELDS = ("position_min", "position_max", "velocity", "acceleration", "je
 class Robot(KinematicsMethods, InverseKinematicsMethods, DynamicsMethods):
     """A serial robot arm: kinematics (vectorised numpy) and dynamics (pinocchio).
 
-    Build one with :meth:`from_dh`, :meth:`from_urdf` or :func:`motionstack.robot.load`.
+    Build one with :meth:`from_dh`, :meth:`from_urdf` or :func:`motionstack.robot.load_robot`
+    (a built-in name or a URDF path).
     A robot is immutable: :meth:`with_base`, :meth:`with_tool` and :meth:`with_limits`
     return new robots.
 
@@ -147,7 +148,8 @@ class Robot(KinematicsMethods, InverseKinematicsMethods, DynamicsMethods):
         self._armature = None if armature is None else frozen(as_vector("armature", armature, size=n))
         if self._armature is not None and np.any(self._armature < 0):
             i = int(np.flatnonzero(self._armature < 0)[0])
-            raise InvalidInput(f"`armature` of joint {i + 1} must be ≥ 0 kg·m², got {float(self._armature[i])!r}")
+            raise InvalidInput(f"`armature` of joint {i + 1} ({chain.joint_names[i]}) must be ≥ 0 kg·m², "
+                               f"got {float(self._armature[i])!r}")
         self._solver = solver
         if task_axes is None:
             task_axes = TASK_AXES if n >= 6 else None
@@ -204,8 +206,8 @@ class Robot(KinematicsMethods, InverseKinematicsMethods, DynamicsMethods):
     def from_dh(
         cls,
         rows: Sequence[DHRow | dict[str, Any]],
-        convention: Literal["standard", "modified"] = "standard",
         *,
+        convention: Literal["standard", "modified"] = "standard",
         limits: JointLimits | None = None,
         inertias: Sequence[LinkInertia | None] | None = None,
         armature: ArrayLike | None = None,
@@ -264,7 +266,7 @@ class Robot(KinematicsMethods, InverseKinematicsMethods, DynamicsMethods):
         """
         check_choice("convention", convention, DH_CONVENTIONS)
         table = parse_rows(rows)
-        chain = chain_from_dh(table, convention)
+        chain = chain_from_dh(table, convention=convention)
         solver = None
         if closed_form is not None:
             if convention != "standard":

@@ -29,8 +29,8 @@ def infer_task_axes(robot: Any) -> tuple[str, ...] | None:
 
     Examples
     --------
-    >>> from motionstack.robot import load
-    >>> infer_task_axes(load("planar3r")), infer_task_axes(load("scara"))
+    >>> from motionstack.robot import load_robot
+    >>> infer_task_axes(load_robot("planar3r")), infer_task_axes(load_robot("scara"))
     (('x', 'y', 'rz'), ('x', 'y', 'z', 'rz'))
     """
     n = int(robot.dof)
