@@ -15,8 +15,8 @@ import time
 import numpy as np
 
 from motionstack import MotionError
+from motionstack.limits import CartesianLimits
 from motionstack.mobile import (
-    Bounds,
     CarLike,
     IOLinearization,
     Perturbation,
@@ -29,7 +29,7 @@ from motionstack.mobile import (
 
 def parking(n: int, seed: int = 0) -> None:
     rng = np.random.default_rng(seed)
-    bounds = Bounds(v_max=1.0, omega_max=1.5)
+    limits = CartesianLimits(linear_velocity=1.0, angular_velocity=1.5)
     ctrl = IOLinearization(offset=0.2, gains=(2.0, 2.0))
     uni = Unicycle()
     ok = failed = 0
@@ -40,9 +40,9 @@ def parking(n: int, seed: int = 0) -> None:
         qf = np.array([*rng.uniform(0, 5, 2), rng.uniform(-np.pi, np.pi)])
         try:
             t0 = time.perf_counter()
-            traj = plan_trajectory(uni, qi, qf, bounds=bounds, timing="optimal")
+            traj = plan_trajectory(uni, qi, qf, cartesian=limits, timing="optimal")
             t1 = time.perf_counter()
-            res = track(uni, references.from_trajectory(traj), ctrl, duration=traj.duration,
+            res = track(uni, references.from_trajectory(traj), controller=ctrl, duration=traj.duration,
                         perturbation=Perturbation(offset=0.1, seed=k), method="rk4")
             t2 = time.perf_counter()
         except MotionError:
@@ -64,7 +64,7 @@ def parking(n: int, seed: int = 0) -> None:
         qi = np.array([*rng.uniform(0, 5, 2), rng.uniform(-np.pi, np.pi), 0.0])
         qf = np.array([*rng.uniform(0, 5, 2), rng.uniform(-np.pi, np.pi), 0.0])
         try:
-            plan_trajectory(car, qi, qf, bounds=bounds)
+            plan_trajectory(car, qi, qf, cartesian=CartesianLimits(linear_velocity=1.0), steering_velocity=1.5)
             done += 1
         except MotionError:
             pass
@@ -76,9 +76,9 @@ def throughput(seconds: float = 200.0) -> None:
     ctrl = IOLinearization(offset=0.2, gains=(2.0, 2.0))
     ref = references.circle()
     car = CarLike(wheelbase=0.5)
-    track(car, ref, ctrl, duration=1.0, method="rk4")        # compile / load the cache
+    track(car, ref, controller=ctrl, duration=1.0, method="rk4")        # compile / load the cache
     t0 = time.perf_counter()
-    res = track(car, ref, ctrl, duration=seconds, perturbation=Perturbation(offset=0.3, noise=0.01, slip=0.02),
+    res = track(car, ref, controller=ctrl, duration=seconds, perturbation=Perturbation(offset=0.3, noise=0.01, slip=0.02),
                 method="rk4")
     wall = time.perf_counter() - t0
     from motionstack.mobile.fast_loop import rk4_loop
@@ -96,7 +96,7 @@ def throughput(seconds: float = 200.0) -> None:
     print(f"  kernel only:        {seconds / kernel:10.0f} simulated s per wall s ({1e6 * kernel / steps:.3f} µs/step)")
     print("  Python-per-step baseline at 10 µs/step: 100 simulated s per wall s; goal ≥ 1000")
     t2 = time.perf_counter()
-    track(car, ref, ctrl, duration=10.0, method="solve_ivp")
+    track(car, ref, controller=ctrl, duration=10.0, method="solve_ivp")
     ivp = time.perf_counter() - t2
     print(f"  solve_ivp reference (DOP853, rtol 1e-9): {10.0 / ivp:10.1f} simulated s per wall s")
 

@@ -17,8 +17,8 @@ from hypothesis import strategies as st
 from motionstack.cartesian import Arc, Line, Polyline
 from motionstack.dynamics import time_optimal
 from motionstack.joint import interpolate, point_to_point
-from motionstack.limits import JointLimits
-from motionstack.mobile import Bounds, make_model, plan_path, plan_trajectory
+from motionstack.limits import CartesianLimits, JointLimits
+from motionstack.mobile import make_model, plan_path, plan_trajectory
 from motionstack.robot import load_robot
 
 _SCALARS = st.one_of(st.sampled_from(HOSTILE_FLOATS), st.floats(), st.booleans(),
@@ -46,7 +46,7 @@ CASES = {
     "point_to_point-limits": lambda d: point_to_point([0.0], d.draw(_VECTORS), limits=_limits([1.0], [2.0], [10.0]),
                                                       v0=d.draw(st.one_of(st.none(), _VECTORS))),
     "interpolate": lambda d: interpolate(d.draw(_VECTORS),
-                                         d.draw(st.sampled_from(["spline", "cubic", "lspb", "tvp", "polynomial"])),
+                                         method=d.draw(st.sampled_from(["spline", "cubic", "lspb", "tvp", "polynomial"])),
                                          times=d.draw(st.one_of(st.none(), _VECTORS)),
                                          limits=JointLimits(velocity=[1.0], acceleration=[2.0])),
     "Line": lambda d: Line(d.draw(_VECTORS), d.draw(_VECTORS)),
@@ -57,9 +57,12 @@ CASES = {
     "plan_path": lambda d: plan_path(make_model("car"), d.draw(_VECTORS), d.draw(_VECTORS),
                                      gains=d.draw(st.one_of(st.none(), _SCALARS))),
     "plan_trajectory": lambda d: plan_trajectory(make_model("unicycle"), [0, 0, 0], d.draw(_VECTORS),
-                                                 bounds=Bounds(v_max=1.0, omega_max=1.0),
+                                                 cartesian=CartesianLimits(linear_velocity=1.0, angular_velocity=1.0),
                                                  timing=d.draw(st.sampled_from(["uniform", "optimal"]))),
-    "Bounds": lambda d: Bounds(v_max=d.draw(_SCALARS), omega_max=d.draw(_SCALARS)),
+    "mobile-limits": lambda d: plan_trajectory(make_model("car"), [0, 0, 0, 0], [2, 1, 0, 0],
+                                               cartesian=CartesianLimits(linear_velocity=d.draw(_SCALARS),
+                                                                         angular_velocity=d.draw(_SCALARS)),
+                                               steering_velocity=d.draw(_SCALARS)),
 }
 
 
@@ -144,9 +147,11 @@ NAMED = [
                  id="time-optimal-grid-1e9"),
     pytest.param(lambda: time_optimal(np.array([[0.0], [1.0]]), JointLimits(velocity=[1e-12], acceleration=[1e-12])),
                  id="time-optimal-tiny-limits"),
-    pytest.param(lambda: plan_trajectory(make_model("car"), [0, 0, 0], [1e308, 0, 0], bounds=Bounds(v_max=1.0, omega_max=1.0)),
+    pytest.param(lambda: plan_trajectory(make_model("car"), [0, 0, 0], [1e308, 0, 0],
+                                         cartesian=CartesianLimits(linear_velocity=1.0), steering_velocity=1.0),
                  id="mobile-plan-overflow"),
-    pytest.param(lambda: plan_trajectory(make_model("car"), [0, 0, 0], [1, 0, 0], bounds=Bounds(v_max=1e-300, omega_max=1.0)),
+    pytest.param(lambda: plan_trajectory(make_model("car"), [0, 0, 0], [1, 0, 0],
+                                         cartesian=CartesianLimits(linear_velocity=1e-300), steering_velocity=1.0),
                  id="mobile-plan-tiny-speed"),
 ]
 

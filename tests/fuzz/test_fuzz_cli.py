@@ -60,7 +60,8 @@ NUMERIC = {
     "fk": ["--q", "--base", "--tool"],
     "ik": ["--pose", "--seed", "--base"],
     "move": ["--speed", "--blend", "--jerk", "--angular-speed"],  # --rate/--micro/--accel: the catalogue
-    "mobile-plan": ["--from", "--to", "--vmax", "--wmax", "--gains", "--wheelbase", "--dt", "--degree"],
+    "mobile-plan": ["--from", "--to", "--vmax", "--yaw-rate", "--steering-rate", "--gains", "--wheelbase", "--period",
+                    "--degree"],
     "mobile-track": ["--offset", "--gains", "--duration", "--wheelbase", "--seed", "--perturb"],
 }
 OWNER = {"ptp": "timing", "profile": "timing", "interpolate": "joint", "fk": "robot", "ik": "robot",
@@ -96,7 +97,7 @@ SIZES = [
                   "--io", str(PROGRAMS / "pack_io_table.yaml")],
                  marks=unbounded("execute (runner)", "--cycles 1e6 of a moving program is not bounded by the sample budget"),
                  id="run-cycles-1e6"),
-    pytest.param(["mobile", "plan", "--dt", "1e-12"], id="mobile-plan-dt-1e-12"),
+    pytest.param(["mobile", "plan", "--period", "1e-12"], id="mobile-plan-period-1e-12"),
     pytest.param(["mobile", "track", "--duration", "1e12"], id="mobile-track-duration-1e12"),
     pytest.param(["retime", "--robot", "ur5", "--waypoints", "{tmp}/wp.csv", "--grid", "1000000000"], id="retime-grid-1e9"),
     pytest.param(["retime", "--robot", "ur5", "--waypoints", "{tmp}/wp.csv", "--vmax", "1e-9", "--amax", "1e-9"],

@@ -5,8 +5,8 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from motionstack import InvalidInput, LimitViolation, PlanningFailed
+from motionstack.limits import CartesianLimits
 from motionstack.mobile import (
-    Bounds,
     CarLike,
     RhombicLike,
     Unicycle,
@@ -106,7 +106,8 @@ def test_flatness_identities_by_integration(model, case, reverse):
 def test_timed_inputs_reproduce_the_motion():
     """In time: integrating v(t), ω(t) of a uniformly timed trajectory returns x(t), y(t), θ(t), φ(t)."""
     car = CarLike(wheelbase=0.5)
-    traj = plan_trajectory(car, [1, 1, 0, 0], [4, 4, 0, 0], bounds=Bounds(v_max=1.0, omega_max=1.5))
+    traj = plan_trajectory(car, [1, 1, 0, 0], [4, 4, 0, 0], cartesian=CartesianLimits(linear_velocity=1.0),
+                           steering_velocity=1.5)
 
     def rhs(t, q):
         s, sd, _ = traj.timing.evaluate(np.array([t]))
@@ -123,7 +124,8 @@ def test_timed_inputs_reproduce_the_motion():
 
 def test_time_optimal_law_is_consistent():
     """The tabulated s(t): ṡ is the derivative of s, s̈ that of ṡ, and v = ṽ(s)·ṡ."""
-    traj = plan_trajectory(Unicycle(), [1, 1, 0], [4, 4, 0], bounds=Bounds(v_max=1.0, omega_max=1.5),
+    traj = plan_trajectory(Unicycle(), [1, 1, 0], [4, 4, 0],
+                           cartesian=CartesianLimits(linear_velocity=1.0, angular_velocity=1.5),
                            timing="optimal")
     t = np.linspace(0.01, traj.duration - 0.01, 997)
     h = 1e-6

@@ -30,7 +30,7 @@ def test_accessibility_table_shows_brackets():
 def test_plan_json_and_csv(tmp_path):
     csv = tmp_path / "plan.csv"
     res = run("plan", "--model", "car", "--from", "1,1,90,0", "--to", "4,4,-180,0", "--deg", "--vmax", "1",
-              "--wmax", "1", "--json", "--out", str(csv))
+              "--steering-rate", "1", "--json", "--out", str(csv))
     out = json.loads(res.stdout)
     assert set(out) == {"duration", "length", "final_state", "max_v", "max_omega", "max_steering", "units"}
     assert out["units"]["max_v"] == "m/s" and out["units"]["final_state"] == ["m", "m", "rad", "rad"]
@@ -55,6 +55,16 @@ def test_plan_reverse_radians_header(tmp_path):
     assert np.all(np.loadtxt(csv, delimiter=",", skiprows=1)[1:-1, 5] < 0)
 
 
+def test_plan_yaw_rate_bound():
+    """A unicycle's ω is its yaw rate (`--yaw-rate`, default 1 rad/s); the binding bound is reached."""
+    out = json.loads(run("plan", "--model", "unicycle", "--from", "0,0,0", "--to", "2,2,90", "--deg",
+                         "--vmax", "10", "--yaw-rate", "0.5", "--json").stdout)
+    assert out["max_omega"] == pytest.approx(0.5, rel=1e-5) and out["max_v"] < 10.0
+    default = json.loads(run("plan", "--model", "unicycle", "--from", "0,0,0", "--to", "2,2,90", "--deg",
+                             "--vmax", "10", "--json").stdout)
+    assert default["max_omega"] == pytest.approx(1.0, rel=1e-5)
+
+
 def test_track_json_and_plot(tmp_path):
     png = tmp_path / "t.png"
     out = json.loads(run("track", "--model", "car", "--reference", "ellipse", "--offset", "0.2",
@@ -76,7 +86,9 @@ def test_track_a_planned_csv(tmp_path):
 
 @pytest.mark.parametrize("args, fragment", [
     (["plan", "--model", "car", "--wheelbase", "-1", "--from", "0,0,0", "--to", "2,0,0"], "`wheelbase` must be finite and > 0"),
-    (["plan", "--model", "car", "--vmax", "0", "--from", "0,0,0", "--to", "2,0,0"], "`v_max` must be finite and > 0"),
+    (["plan", "--model", "car", "--vmax", "0", "--from", "0,0,0", "--to", "2,0,0"], "`--vmax` must be finite and > 0"),
+    (["plan", "--period", "0"], "`--period` must be finite and > 0"),
+    (["plan", "--model", "unicycle", "--steering-rate", "1"], "`--steering-rate` applies to car and car-fd"),
     (["plan", "--model", "boat"], "unknown `model` 'boat'"),
     (["plan", "--from", "0,0", "--to", "1,0,0"], "`--from` needs x,y,θ"),
     (["track", "--model", "car", "--wheelbase", "3", "--reference", "circle", "--duration", "2"], None),

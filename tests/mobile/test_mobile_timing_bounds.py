@@ -3,14 +3,15 @@
 import numpy as np
 import pytest
 
-from motionstack.mobile import Bounds, Unicycle, plan_path
+from motionstack.limits import CartesianLimits
+from motionstack.mobile import Unicycle, plan_path
 from motionstack.mobile.timing_law import realised_ratio, time_optimal_timing
 
 
 @pytest.mark.parametrize("samples", [51, 201, 2001])
 def test_acceleration_bounds_hold_between_grid_points(samples):
     path = plan_path(Unicycle(), (0.0, 0.0, 0.0), (3.0, 2.0, np.pi / 2))
-    bounds = Bounds(v_max=1.0, omega_max=1.5, a_max=0.8, alpha_max=2.0)
+    bounds = CartesianLimits(linear_velocity=1.0, angular_velocity=1.5, linear_acceleration=0.8, angular_acceleration=2.0)
     timing = time_optimal_timing(path, bounds, samples=samples)
     assert realised_ratio(path, bounds, timing) <= 1.0 + 1e-9
     # a much finer check than the one the timing used

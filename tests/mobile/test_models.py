@@ -94,7 +94,7 @@ def test_se2_integrate_is_exact(twist):
     sol = solve_ivp(lambda t, q: [twist[0] * np.cos(q[2]), twist[0] * np.sin(q[2]), twist[1]], (0, dt), pose,
                     rtol=1e-12, atol=1e-12)
     end = sol.y[:, -1]
-    got = se2_integrate(pose, twist, dt)
+    got = se2_integrate(pose, twist, period=dt)
     np.testing.assert_allclose(got[:2], end[:2], atol=1e-9)
     assert float(angle_difference(got[2], end[2])) == pytest.approx(0.0, abs=1e-9)
     assert -np.pi < got[2] <= np.pi

@@ -136,12 +136,15 @@ def plan_command(
     deg: Annotated[bool, typer.Option("--deg", help="angles of --from/--to and of the CSV in degrees")] = False,
     reverse: Annotated[bool, typer.Option("--reverse", help="drive backwards")] = False,
     vmax: Annotated[float, typer.Option("--vmax", help="driving-speed bound, m/s")] = 1.0,
-    wmax: Annotated[float, typer.Option("--wmax", help="bound on ω (yaw rate; a car's steering rate), rad/s")] = 1.0,
+    yaw_rate: Annotated[float | None, typer.Option(
+        "--yaw-rate", help="yaw-rate bound |θ̇|, rad/s (default 1 for unicycle, diffdrive, rhombic; none for cars)")] = None,
+    steering_rate: Annotated[float | None, typer.Option(
+        "--steering-rate", help="a car's steering-rate bound |φ̇|, rad/s (default 1; cars only)")] = None,
     timing: Annotated[str, typer.Option("--timing", help="uniform (s = t/T) | optimal (non-uniform s(t))")] = "uniform",
     gains: Annotated[str | None, typer.Option("--gains", help="free gains k_i[,k_f], m (default: the distance)")] = None,
     degree: Annotated[int | None, typer.Option("--degree", help="3 (cubic) or 5 (quintic, end steering imposed)")] = None,
     wheelbase: Annotated[float | None, typer.Option("--wheelbase", help="car wheelbase ℓ, m (default 0.5)")] = None,
-    dt: Annotated[float, typer.Option("--dt", help="CSV sample period, s")] = 0.01,
+    period: Annotated[float, typer.Option("--period", help="sample period of --out and --report, s")] = 0.01,
     as_json: Annotated[bool, typer.Option("--json", help="print one JSON object (SI units, stated)")] = False,
     plot: PlotOpt = None,
     out: Annotated[str | None, typer.Option("--out", help="write the sampled motion as CSV (time, x, y, θ, φ, v, ω with units)")] = None,
@@ -150,20 +153,33 @@ def plan_command(
     """Plan a parking manoeuvre with Cartesian polynomials and time it under the bounds."""
     import numpy as np
 
-    from ..mobile import Bounds, plan_trajectory
+    from ..limits import CartesianLimits
+    from ..mobile import plan_trajectory
 
     _check_csv(out)
     outputs = motion_outputs(plot=plot, report=report, more={"--out": out})
-    if not (np.isfinite(dt) and dt > 0):
-        raise InvalidInput(f"`--dt` must be finite and > 0 (s), got {dt!r}")
+    for option, value in (("--period", period), ("--vmax", vmax), ("--yaw-rate", yaw_rate),
+                          ("--steering-rate", steering_rate)):
+        if value is not None and not (np.isfinite(value) and value > 0):
+            raise InvalidInput(f"`{option}` must be finite and > 0, got {value!r}")
     m = _model(model, wheelbase)
+    if m.has_steering:
+        steering_rate = 1.0 if steering_rate is None else steering_rate
+    elif steering_rate is not None:
+        raise InvalidInput(f"`--steering-rate` applies to car and car-fd, not {model!r}: bound its yaw rate with "
+                           "`--yaw-rate`")
+    else:
+        yaw_rate = 1.0 if yaw_rate is None else yaw_rate
     qi, qf = _config("--from", start, m, deg), _config("--to", goal, m, deg)
     k = parse_floats("--gains", gains)
-    traj = plan_trajectory(m, qi, qf, bounds=Bounds(v_max=vmax, omega_max=wmax), timing=timing,
+    traj = plan_trajectory(m, qi, qf, cartesian=CartesianLimits(linear_velocity=vmax, angular_velocity=yaw_rate),
+                           steering_velocity=steering_rate, timing=timing,
                            gains=None if k is None else tuple(k), reverse=reverse, degree=degree)
-    check_sample_budget(sample_count(traj.duration, dt), dof=7,
-                        what=f"`--dt` {dt:g} s over the {traj.duration:.4g} s plan", hint="use a larger `--dt`")
-    t = np.append(np.arange(0.0, traj.duration, dt), traj.duration)
+    check_sample_budget(sample_count(traj.duration, period), dof=7,
+                        what=f"`--period` {period:g} s over the {traj.duration:.4g} s plan",
+                        hint="use a larger `--period`")
+    t = np.append(np.arange(0.0, traj.duration, period), traj.duration)
+    omega_bound = steering_rate if m.has_steering else yaw_rate      # ω: a car's steering rate, else the yaw rate
     smp = traj.sample(t)
     summary = traj.summary()
     with outputs:
@@ -178,7 +194,7 @@ def plan_command(
             _report(outputs.path("--report"), _pose_samples(smp.t, smp.x, smp.y, smp.theta),
                     f"{model} {'reverse ' if reverse else ''}plan, {timing} timing: {summary['duration']:.4g} s", deg,
                     {"length": f"{summary['length']:.4g} m", "max |v|": f"{summary['max_v']:.4g} m/s (bound {vmax:g})",
-                     "max |ω|": f"{summary['max_omega']:.4g} rad/s (bound {wmax:g})"})
+                     "max |ω|": f"{summary['max_omega']:.4g} rad/s (bound {omega_bound:g})"})
     if as_json:
         summary["units"] = {"duration": "s", "length": "m", "final_state": ["m", "m", "rad", "rad"],
                             "max_v": "m/s", "max_omega": "rad/s (a car's steering rate)", "max_steering": "rad"}
@@ -272,9 +288,9 @@ def track_command(
         raise InvalidInput(f"unknown `--controller` {controller!r}; choose one of: iolin, pursuit")
     T = duration if duration is not None else (ref.duration or 10.0)
     if isinstance(m, DifferentialDrive) and controller == "iolin":
-        res = track_two_level(m, ref, ctrl, duration=T, perturbation=pert)
+        res = track_two_level(m, ref, controller=ctrl, duration=T, perturbation=pert)
     else:
-        res = track(m, ref, ctrl, duration=T, perturbation=pert)
+        res = track(m, ref, controller=ctrl, duration=T, perturbation=pert)
     s = res.summary()
     with outputs:
         if plot:

@@ -1,7 +1,9 @@
 """Wheeled mobile robots: models, accessibility, flat-output planning, timing, tracking.
 
 A sibling flow to the arm pipeline (ARCHITECTURE.md): model → plan (flat outputs) →
-timing → track → result. [Chowdhury].
+timing → track → result. [Chowdhury]. The base's limits are a
+:class:`motionstack.limits.CartesianLimits` (speed, yaw rate and their rates); a car's
+steering rate is the one vehicle-input bound of its own (``steering_velocity``).
 """
 
 from .accessibility import (
@@ -23,7 +25,6 @@ from .models import (
     make_model,
 )
 from .timing_law import (
-    Bounds,
     TabulatedTiming,
     UniformTiming,
     path_peaks,
@@ -35,7 +36,6 @@ from .trajectory import MobileSamples, MobileTrajectory, plan_trajectory
 __all__ = [
     "MODEL_NAMES",
     "AccessibilityResult",
-    "Bounds",
     "Bracket",
     "CarLike",
     "DifferentialDrive",

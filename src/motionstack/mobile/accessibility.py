@@ -146,7 +146,7 @@ def _lambdify(expr: Any, q: tuple[Any, ...]) -> Callable[[FloatArray], FloatArra
     return call
 
 
-def accessibility(model: VehicleModel, at: ArrayLike | None = None, *, seed: int = 0) -> AccessibilityResult:
+def accessibility(model: VehicleModel, *, at: ArrayLike | None = None, seed: int = 0) -> AccessibilityResult:
     """Accessibility rank and holonomy verdict of ``model`` at a configuration.
 
     Parameters

@@ -41,16 +41,16 @@ def unwrap_from(start: float, angles: ArrayLike) -> FloatArray:
     return first + np.concatenate(([0.0], np.cumsum(steps)))
 
 
-def se2_integrate(pose: ArrayLike, twist: ArrayLike, dt: ArrayLike) -> FloatArray:
-    """Move pose(s) ``(x, y, θ)`` by a constant body twist ``(v, ω)`` for ``dt`` s — exactly.
+def se2_integrate(pose: ArrayLike, twist: ArrayLike, period: ArrayLike) -> FloatArray:
+    """Move pose(s) ``(x, y, θ)`` by a constant body twist ``(v, ω)`` for ``period`` s — exactly.
 
     The motion is the arc of radius ``v/ω`` (a straight line when ``ω = 0``); the heading
     of the result is wrapped to ``(−π, π]``. Shapes broadcast: ``pose (..., 3)``,
-    ``twist (..., 2)``, ``dt (...)``.
+    ``twist (..., 2)`` (m/s, rad/s), ``period (...)`` (s).
     """
     p = as_float_array("pose", pose)
     w = as_float_array("twist", twist)
-    h = as_float_array("dt", dt)
+    h = as_float_array("period", period)
     x, y, th = p[..., 0], p[..., 1], p[..., 2]
     v, om = w[..., 0], w[..., 1]
     dth = om * h

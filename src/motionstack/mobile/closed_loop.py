@@ -3,7 +3,7 @@
 Examples
 --------
 >>> from motionstack.mobile import CarLike, IOLinearization, Perturbation, references, track
->>> res = track(CarLike(), references.circle(), IOLinearization(offset=0.2, gains=(2.0, 2.0)),
+>>> res = track(CarLike(), references.circle(), controller=IOLinearization(offset=0.2, gains=(2.0, 2.0)),
 ...             duration=10.0, perturbation=Perturbation(offset=0.5))
 >>> res.final_error < 1e-6
 True
@@ -95,11 +95,11 @@ def _slips(model: VehicleModel, pert: Perturbation) -> tuple[float, float]:
 def track(
     model: VehicleModel,
     reference: Reference,
-    controller: IOLinearization | PurePursuit | None = None,
     *,
+    controller: IOLinearization | PurePursuit | None = None,
     duration: float = 10.0,
     perturbation: Perturbation | None = None,
-    rate: float = 1000.0,
+    period: float = 1e-3,
     method: Literal["solve_ivp", "rk4"] = "solve_ivp",
     initial: FloatArray | None = None,
     settle_tol: float = 0.02,
@@ -117,8 +117,8 @@ def track(
     duration : float
         Simulated time, s (> 0).
     perturbation : Perturbation, optional
-    rate : float
-        Output sample rate, Hz; also the step of ``method="rk4"``.
+    period : float
+        Output sample period, s (default 1 ms); also the step of ``method="rk4"``.
     method : {"solve_ivp", "rk4"}
         Adaptive DOP853 (rtol 1e-9; the reference) or the compiled fixed-step RK4 (IO
         linearisation only).
@@ -152,11 +152,12 @@ def track(
     if not isinstance(pert, Perturbation):
         raise InvalidInput(f"`perturbation` must be a Perturbation, got {type(pert).__name__}")
     T = as_positive_scalar("duration", duration)
-    fs = as_positive_scalar("rate", rate)
+    h = as_positive_scalar("period", period)
+    fs = 1.0 / h                                    # samples per second: the grid is m steps of `period`
     check_choice("method", method, ("solve_ivp", "rk4"))
     tol = as_positive_scalar("settle_tol", settle_tol)
-    check_sample_budget(sample_count(T, 1.0 / fs), dof=3, what=f"simulating {T:.4g} s at {fs:g} Hz",
-                        hint="shorten `duration` or lower `rate`")
+    check_sample_budget(sample_count(T, h), dof=3, what=f"simulating {T:.4g} s at a period of {h:g} s",
+                        hint="shorten `duration` or give a longer `period`")
     m = max(int(round(T * fs)), 1)
     t = np.linspace(0.0, m / fs, m + 1)
     th = np.linspace(0.0, t[-1], 2 * m + 1)          # the half-step grid of RK4

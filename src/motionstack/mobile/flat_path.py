@@ -76,14 +76,14 @@ class FlatPath:
             raise InvalidInput(f"`s` must be a scalar or 1-D, got shape {arr.shape}")
         return np.clip(arr, 0.0, 1.0)
 
-    def flat(self, s: ArrayLike, order: int = 0) -> FloatArray:
+    def flat(self, s: ArrayLike, *, order: int = 0) -> FloatArray:
         """d^order (x, y)/ds^order at ``s`` (clamped to [0, 1]), shape (N, 2)."""
         ss = self._s(s)
         return np.stack([P.polyval(ss, P.polyder(self.cx, order) if order else self.cx),
                          P.polyval(ss, P.polyder(self.cy, order) if order else self.cy)], -1)
 
     def _parts(self, s: ArrayLike) -> dict[str, FloatArray]:
-        d1, d2, d3 = self.flat(s, 1), self.flat(s, 2), self.flat(s, 3)
+        d1, d2, d3 = self.flat(s, order=1), self.flat(s, order=2), self.flat(s, order=3)
         w2 = np.einsum("ij,ij->i", d1, d1)
         w = np.sqrt(w2)
         c = d1[:, 0] * d2[:, 1] - d1[:, 1] * d2[:, 0]
@@ -94,12 +94,12 @@ class FlatPath:
     def heading(self, s: ArrayLike) -> FloatArray:
         """θ(s) in rad, continuous along the path and starting at the wrapped θ_i."""
         ss = self._s(s)
-        d1 = self.flat(ss, 1)
+        d1 = self.flat(ss, order=1)
         raw = np.arctan2(self.sigma * d1[:, 1], self.sigma * d1[:, 0])
         # the continuous branch: unwrap on a dense grid (steps ≪ π) anchored at θ_i, then
         # put each exact value on the branch nearest the interpolated continuous heading
         dense = np.linspace(0.0, 1.0, _GRID)
-        dd = self.flat(dense, 1)
+        dd = self.flat(dense, order=1)
         cont = unwrap_from(float(wrap_angle(self.start[2])),
                            np.arctan2(self.sigma * dd[:, 1], self.sigma * dd[:, 0]))
         near = np.interp(ss, dense, cont)
@@ -157,7 +157,7 @@ class FlatPath:
         """Arc length ∫₀¹ |r′(s)| ds, m (64-point Gauss–Legendre, exact to ~1e-12 here)."""
         nodes, weights = _GAUSS
         s = 0.5 * (nodes + 1.0)
-        d1 = self.flat(s, 1)
+        d1 = self.flat(s, order=1)
         return float(0.5 * weights @ np.hypot(d1[:, 0], d1[:, 1]))
 
     def __repr__(self) -> str:

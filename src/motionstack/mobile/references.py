@@ -64,7 +64,7 @@ def _stack(x: FloatArray, y: FloatArray) -> FloatArray:
     return np.stack([x, y], -1)
 
 
-def line(start: ArrayLike = (0.0, 0.0), velocity: ArrayLike = (1.0, 1.0)) -> Reference:
+def line(*, start: ArrayLike = (0.0, 0.0), velocity: ArrayLike = (1.0, 1.0)) -> Reference:
     """p(t) = start + velocity·t (m, m/s); velocity ≠ 0."""
     p0 = as_vector("start", start, size=2)
     v = as_vector("velocity", velocity, size=2)
@@ -78,7 +78,7 @@ def line(start: ArrayLike = (0.0, 0.0), velocity: ArrayLike = (1.0, 1.0)) -> Ref
     return Reference("line", f)
 
 
-def ellipse(center: ArrayLike = (0.0, 0.0), a: float = 5.0, b: float = 8.0, period: float = 20.0) -> Reference:
+def ellipse(*, center: ArrayLike = (0.0, 0.0), a: float = 5.0, b: float = 8.0, period: float = 20.0) -> Reference:
     """p(t) = center + (a cos ωt, b sin ωt), ω = 2π/period (semi-axes m, period s), counter-clockwise."""
     c = as_vector("center", center, size=2)
     aa, bb = as_positive_scalar("a", a), as_positive_scalar("b", b)
@@ -92,14 +92,14 @@ def ellipse(center: ArrayLike = (0.0, 0.0), a: float = 5.0, b: float = 8.0, peri
     return Reference("ellipse", f)
 
 
-def circle(center: ArrayLike = (0.0, 0.0), radius: float = 5.0, period: float = 20.0) -> Reference:
+def circle(*, center: ArrayLike = (0.0, 0.0), radius: float = 5.0, period: float = 20.0) -> Reference:
     """An ellipse with equal semi-axes ``radius`` (m)."""
     r = as_positive_scalar("radius", radius)
-    e = ellipse(center, r, r, period)
+    e = ellipse(center=center, a=r, b=r, period=period)
     return Reference("circle", e.function)
 
 
-def sinusoid(speed: float = 1.0, amplitude: float = 1.0, wavelength: float = 2 * np.pi,
+def sinusoid(*, speed: float = 1.0, amplitude: float = 1.0, wavelength: float = 2 * np.pi,
              start: ArrayLike = (0.0, 0.0)) -> Reference:
     """p(t) = start + (speed·t, amplitude·sin(2π·speed·t/wavelength)) (m/s, m, m)."""
     v = as_positive_scalar("speed", speed)
@@ -160,7 +160,7 @@ def from_trajectory(trajectory: object, *, n: int | None = None) -> Reference:
 
     def f(t: FloatArray) -> Triple:
         s, sd, sdd = timing.evaluate(t)
-        d1 = path.flat(s, 1)
-        return path.flat(s), d1 * sd[:, None], path.flat(s, 2) * (sd**2)[:, None] + d1 * sdd[:, None]
+        d1 = path.flat(s, order=1)
+        return path.flat(s), d1 * sd[:, None], path.flat(s, order=2) * (sd**2)[:, None] + d1 * sdd[:, None]
 
     return Reference("planned", f, duration=trajectory.duration)

@@ -1,13 +1,17 @@
-"""Timing laws s(t) for a vehicle path under bounds on its inputs.
+"""Timing laws s(t) for a vehicle path under the base's Cartesian limits and a car's steering rate.
 
 Along a geometric path the inputs are ``v = ṽ(s)·ṡ`` and ``ω = ω̃(s)·ṡ`` ([Chowdhury, Q. 1]).
+The limits are the base's Cartesian ones, a :class:`~motionstack.limits.CartesianLimits`:
+``linear_velocity`` bounds |v| (m/s), ``linear_acceleration`` |v̇| (m/s²),
+``angular_velocity`` the yaw rate |θ̇| (rad/s) and ``angular_acceleration`` |θ̈| (rad/s²);
+the one bound that is not Cartesian, a car's steering rate |φ̇| (rad/s, its second
+input), is ``steering_velocity``. ``None`` = unbounded.
 
-* :func:`uniform_timing` — s = t/T with the shortest T that keeps |v| ≤ v_max,
-  |ω| ≤ ω_max (and, when bounded, the yaw rate of a car, |v̇| ≤ a_max, |ω̇| ≤ α_max:
-  with s = t/T, v̇ = ṽ′/T², so T ≥ √(max|ṽ′|/a_max)).
+* :func:`uniform_timing` — s = t/T with the shortest T that keeps every bounded quantity
+  within its bound (with s = t/T, v̇ = ṽ′/T², so T ≥ √(max|ṽ′|/a)).
 * :func:`time_optimal_timing` — the fastest non-uniform s(t). With velocity bounds only,
   ṡ(s) = min over the bounds of bound/|input per unit s| (closed form). With acceleration
-  bounds, each is linear in (s̈, ṡ²): ``|ṽ s̈ + ṽ′ ṡ²| ≤ a_max``; the phase-plane profile
+  bounds, each is linear in (s̈, ṡ²): ``|ṽ s̈ + ṽ′ ṡ²| ≤ a``; the phase-plane profile
   x(s) = ṡ² is the minimum of a forward pass (maximum s̈) from rest and a backward pass
   (minimum s̈) to rest, capped by the velocity curve — the 1-D case of time-optimal path
   parameterisation; it can later share the machinery of ``motionstack.dynamics``.
@@ -15,54 +19,35 @@ Along a geometric path the inputs are ``v = ṽ(s)·ṡ`` and ``ω = ω̃(s)·�
 Examples
 --------
 >>> import numpy as np
->>> from motionstack.mobile import Bounds, Unicycle, plan_path, uniform_timing, time_optimal_timing
+>>> from motionstack.limits import CartesianLimits
+>>> from motionstack.mobile import Unicycle, plan_path, uniform_timing, time_optimal_timing
 >>> path = plan_path(Unicycle(), [0, 0, 0], [4, 0, 0])
->>> round(uniform_timing(path, Bounds(v_max=2.0, omega_max=1.0)).duration, 9)
+>>> base = CartesianLimits(linear_velocity=2.0, angular_velocity=1.0)
+>>> round(uniform_timing(path, base).duration, 9)
 2.0
->>> round(time_optimal_timing(path, Bounds(v_max=2.0, omega_max=1.0)).duration, 6)
+>>> round(time_optimal_timing(path, base).duration, 6)
 2.0
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, fields, replace
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from ..errors import InvalidInput, LimitViolation
+from ..limits import CartesianLimits
 from ..validation import FloatArray, as_float_array, as_positive_scalar
 from .flat_path import FlatPath
 from .models import CarLike
 
-__all__ = ["Bounds", "TabulatedTiming", "UniformTiming", "path_peaks", "realised_ratio", "time_optimal_timing",
+__all__ = ["TabulatedTiming", "UniformTiming", "path_peaks", "realised_ratio", "time_optimal_timing",
            "uniform_timing"]
 
 _PEAK_GRID = 4097
 _CHECKS_PER_INTERVAL = 8   # realised-input checks per grid interval of a tabulated timing
 _TIGHTENINGS = 8
-
-
-@dataclass(frozen=True, slots=True, kw_only=True)
-class Bounds:
-    """Input bounds. Units: m/s, rad/s, m/s², rad/s². ``None`` = unbounded.
-
-    ``omega_max`` bounds the model's second input: the yaw rate of unicycle-like models,
-    the steering rate φ̇ of cars. ``yaw_rate_max`` bounds a car's yaw rate θ̇.
-    """
-
-    v_max: float
-    omega_max: float
-    yaw_rate_max: float | None = None
-    a_max: float | None = None
-    alpha_max: float | None = None
-
-    def __post_init__(self) -> None:
-        for name in ("v_max", "omega_max"):
-            object.__setattr__(self, name, as_positive_scalar(name, getattr(self, name)))
-        for name in ("yaw_rate_max", "a_max", "alpha_max"):
-            if getattr(self, name) is not None:
-                object.__setattr__(self, name, as_positive_scalar(name, getattr(self, name)))
 
 
 @dataclass(frozen=True, slots=True)
@@ -103,11 +88,26 @@ class TabulatedTiming:
         return np.clip(s, 0.0, 1.0), np.where(inside, sd, 0.0), np.where(inside, acc[i], 0.0)
 
 
-def _per_unit_s(path: FlatPath, bounds: Bounds, s: FloatArray) -> list[tuple[str, FloatArray, float, float | None]]:
+Row = tuple[str, FloatArray, float | None, float | None]
+
+
+def _per_unit_s(path: FlatPath, cartesian: CartesianLimits, steering_velocity: float | None,
+                s: FloatArray) -> list[Row]:
+    """(name, quantity per unit s, velocity bound, acceleration bound) of every bounded quantity.
+
+    The unicycle-like models' second input is the yaw rate; a car's is the steering rate,
+    and its yaw rate θ′(s) is a quantity of its own.
+    """
     v, w = path.inputs(s)
-    out = [("v", v, bounds.v_max, bounds.a_max), ("omega", w, bounds.omega_max, bounds.alpha_max)]
-    if isinstance(path.model, CarLike) and bounds.yaw_rate_max is not None:
-        out.append(("yaw_rate", path.yaw_rate(s), bounds.yaw_rate_max, None))
+    out: list[Row] = [("v", v, cartesian.linear_velocity, cartesian.linear_acceleration)]
+    yaw = (cartesian.angular_velocity, cartesian.angular_acceleration)
+    if isinstance(path.model, CarLike):
+        if steering_velocity is not None:
+            out.append(("steering_velocity", w, steering_velocity, None))
+        if yaw != (None, None):
+            out.append(("yaw_rate", path.yaw_rate(s), *yaw))
+    elif yaw != (None, None):
+        out.append(("omega", w, *yaw))
     return out
 
 
@@ -133,7 +133,11 @@ def _peak(f, n: int = _PEAK_GRID) -> tuple[float, float]:  # noqa: ANN001
 
 
 def path_peaks(path: FlatPath, *, derivatives: bool = True) -> dict[str, float]:
-    """Peaks over s of |ṽ|, |ω̃|, |θ′|, |φ| and (optionally) of |ṽ′|, |ω̃′| (per unit s)."""
+    """Peaks over s of |ṽ|, |ω̃|, |θ′|, |φ| and (optionally) of |ṽ′|, |ω̃′|, |θ″| (per unit s).
+
+    Keys ``v, omega, yaw_rate, steering`` and ``dv, domega, dyaw_rate``; ``omega`` is the
+    model's second input (a car's steering rate), ``yaw_rate`` the heading's rate.
+    """
     eps = 1e-6
 
     def deriv(k: int):  # noqa: ANN202
@@ -141,6 +145,10 @@ def path_peaks(path: FlatPath, *, derivatives: bool = True) -> dict[str, float]:
             a, b = np.clip(s - eps, 0, 1), np.clip(s + eps, 0, 1)
             return (path.inputs(b)[k] - path.inputs(a)[k]) / (b - a)
         return f
+
+    def dyaw(s: FloatArray) -> FloatArray:
+        a, b = np.clip(s - eps, 0, 1), np.clip(s + eps, 0, 1)
+        return (path.yaw_rate(b) - path.yaw_rate(a)) / (b - a)
 
     out = {
         "v": _peak(lambda s: path.inputs(s)[0])[0],
@@ -151,37 +159,74 @@ def path_peaks(path: FlatPath, *, derivatives: bool = True) -> dict[str, float]:
     if derivatives:
         out["dv"] = _peak(deriv(0))[0]
         out["domega"] = _peak(deriv(1))[0]
+        out["dyaw_rate"] = _peak(dyaw)[0]
     return out
 
 
-def uniform_timing(path: FlatPath, bounds: Bounds) -> UniformTiming:
-    """The shortest uniform duration T (s) for which the path respects ``bounds``.
+#: path_peaks' keys of each bounded quantity: (its peak, the peak of its derivative)
+_PEAK_KEYS = {"v": ("v", "dv"), "omega": ("omega", "domega"), "steering_velocity": ("omega", "domega"),
+              "yaw_rate": ("yaw_rate", "dyaw_rate")}
+
+
+def uniform_timing(path: FlatPath, cartesian: CartesianLimits, *, steering_velocity: float | None = None) -> UniformTiming:
+    """The shortest uniform duration T (s) for which the path respects the limits.
+
+    Parameters
+    ----------
+    path : FlatPath
+    cartesian : CartesianLimits
+        The base's limits: |v| ≤ ``linear_velocity`` (m/s), |v̇| ≤ ``linear_acceleration``
+        (m/s²), yaw rate |θ̇| ≤ ``angular_velocity`` (rad/s), |θ̈| ≤ ``angular_acceleration``
+        (rad/s²); ``None`` = unbounded.
+    steering_velocity : float, optional
+        A car's steering-rate bound |φ̇|, rad/s (its second input). Cars only.
 
     Raises
     ------
     InvalidInput
-        If ``path`` is not a FlatPath or ``bounds`` not a Bounds.
+        If ``path`` is not a FlatPath, ``cartesian`` not a CartesianLimits, or
+        ``steering_velocity`` is not > 0 or given for a vehicle without steering.
     """
-    _check(path, bounds)
-    pk = path_peaks(path, derivatives=bounds.a_max is not None or bounds.alpha_max is not None)
-    need = [pk["v"] / bounds.v_max, pk["omega"] / bounds.omega_max]
-    if isinstance(path.model, CarLike) and bounds.yaw_rate_max is not None:
-        need.append(pk["yaw_rate"] / bounds.yaw_rate_max)
-    if bounds.a_max is not None:
-        need.append(np.sqrt(pk["dv"] / bounds.a_max))
-    if bounds.alpha_max is not None:
-        need.append(np.sqrt(pk["domega"] / bounds.alpha_max))
+    steering_velocity = _check(path, cartesian, steering_velocity)
+    probe = _per_unit_s(path, cartesian, steering_velocity, np.zeros(1))
+    pk = path_peaks(path, derivatives=any(amax is not None for *_, amax in probe))
+    need = []
+    for name, _, vmax, amax in probe:
+        peak, dpeak = _PEAK_KEYS[name]
+        if vmax is not None:
+            need.append(pk[peak] / vmax)
+        if amax is not None:
+            need.append(np.sqrt(pk[dpeak] / amax))
     T = float(max(need))
     if not np.isfinite(T) or T <= 0.0:  # pragma: no cover - a validated path always moves
         raise InvalidInput(f"cannot time {path!r}: duration {T!r}")
     return UniformTiming(T)
 
 
-def _check(path: FlatPath, bounds: Bounds) -> None:
+def _check(path: FlatPath, cartesian: CartesianLimits, steering_velocity: float | None) -> float | None:
+    """Check the arguments of a timing; returns ``steering_velocity`` as a float (or None)."""
     if not isinstance(path, FlatPath):
         raise InvalidInput(f"`path` must be a FlatPath (from plan_path), got {type(path).__name__}")
-    if not isinstance(bounds, Bounds):
-        raise InvalidInput(f"`bounds` must be a Bounds(v_max=…, omega_max=…), got {type(bounds).__name__}")
+    return check_limits(path.model, cartesian, steering_velocity)
+
+
+def check_limits(model: object, cartesian: CartesianLimits, steering_velocity: float | None) -> float | None:
+    """Check a vehicle's limits: a CartesianLimits, and a steering rate > 0 for a car only."""
+    if not isinstance(cartesian, CartesianLimits):
+        raise InvalidInput("`cartesian` must be a CartesianLimits(linear_velocity=…, angular_velocity=…) "
+                           f"(motionstack.limits), got {type(cartesian).__name__}")
+    if steering_velocity is None:
+        return None
+    if not isinstance(model, CarLike):
+        raise InvalidInput(f"`steering_velocity` bounds a car's steering; a {getattr(model, 'name', model)!r} has none — "
+                           "bound its yaw rate with the CartesianLimits' `angular_velocity`")
+    return as_positive_scalar("steering_velocity", steering_velocity)
+
+
+def _scaled(cartesian: CartesianLimits, factor: float) -> CartesianLimits:
+    """Every bound of ``cartesian`` times ``factor``."""
+    return replace(cartesian, **{f.name: getattr(cartesian, f.name) * factor for f in fields(cartesian)
+                                 if getattr(cartesian, f.name) is not None})
 
 
 def _passes(ds: float, xcap: FloatArray, lo_a: FloatArray, lo_b: FloatArray, hi_a: FloatArray,
@@ -205,8 +250,9 @@ def _passes(ds: float, xcap: FloatArray, lo_a: FloatArray, lo_b: FloatArray, hi_
     return x
 
 
-def time_optimal_timing(path: FlatPath, bounds: Bounds, *, samples: int = 2001) -> TabulatedTiming:
-    """The fastest s(t) along ``path`` under ``bounds`` (rest to rest when accelerations are bounded).
+def time_optimal_timing(path: FlatPath, cartesian: CartesianLimits, *, steering_velocity: float | None = None,
+                        samples: int = 2001) -> TabulatedTiming:
+    """The fastest s(t) along ``path`` under the limits (rest to rest when accelerations are bounded).
 
     Reachability passes on the grid give the time-optimal profile of the grid problem; the
     realised inputs are then checked at :data:`_CHECKS_PER_INTERVAL` points of every grid
@@ -217,7 +263,10 @@ def time_optimal_timing(path: FlatPath, bounds: Bounds, *, samples: int = 2001) 
     Parameters
     ----------
     path : FlatPath
-    bounds : Bounds
+    cartesian : CartesianLimits
+        The base's limits (as in :func:`uniform_timing`).
+    steering_velocity : float, optional
+        A car's steering-rate bound, rad/s.
     samples : int
         Grid points in s (≥ 11). The duration is within O(1/samples) of the optimum.
 
@@ -228,30 +277,30 @@ def time_optimal_timing(path: FlatPath, bounds: Bounds, *, samples: int = 2001) 
     Raises
     ------
     InvalidInput
-        Bad ``path``, ``bounds`` or ``samples``.
+        Bad ``path``, ``cartesian``, ``steering_velocity`` or ``samples``.
     LimitViolation
         The tightening did not converge (not seen in practice; the message is a reproducer).
     """
-    _check(path, bounds)
+    steering_velocity = _check(path, cartesian, steering_velocity)
     if not isinstance(samples, int | np.integer) or samples < 11:
         raise InvalidInput(f"`samples` must be an integer ≥ 11, got {samples!r}")
-    used = bounds
+    used, used_steering = cartesian, steering_velocity
     for _ in range(_TIGHTENINGS):
-        timing = _grid_timing(path, used, int(samples))
-        ratio = realised_ratio(path, bounds, timing)
+        timing = _grid_timing(path, used, used_steering, int(samples))
+        ratio = realised_ratio(path, cartesian, timing, steering_velocity=steering_velocity)
         if ratio <= 1.0 + 1e-9:
             return timing
         f = (1.0 - 1e-6) / ratio
-        used = replace(used, v_max=used.v_max * f, omega_max=used.omega_max * f,
-                       yaw_rate_max=None if used.yaw_rate_max is None else used.yaw_rate_max * f,
-                       a_max=None if used.a_max is None else used.a_max * f,
-                       alpha_max=None if used.alpha_max is None else used.alpha_max * f)
-    raise LimitViolation(f"time_optimal_timing({path!r}, {bounds!r}, samples={samples}): the realised inputs still "
-                         f"exceed the bounds by a factor {ratio:.9g} after {_TIGHTENINGS} tightenings")
+        used = _scaled(used, f)
+        used_steering = None if used_steering is None else used_steering * f
+    raise LimitViolation(f"time_optimal_timing({path!r}, {cartesian!r}, steering_velocity={steering_velocity!r}, "
+                         f"samples={samples}): the realised inputs still exceed the bounds by a factor "
+                         f"{ratio:.9g} after {_TIGHTENINGS} tightenings")
 
 
-def realised_ratio(path: FlatPath, bounds: Bounds, timing: TabulatedTiming | UniformTiming) -> float:
-    """Largest ratio of a realised input (v, ω, yaw rate, and their rates) to its bound.
+def realised_ratio(path: FlatPath, cartesian: CartesianLimits, timing: TabulatedTiming | UniformTiming, *,
+                   steering_velocity: float | None = None) -> float:
+    """Largest ratio of a realised quantity (v, yaw rate, steering rate, and their rates) to its bound.
 
     Evaluated at :data:`_CHECKS_PER_INTERVAL` points per grid interval of a tabulated timing
     (or on 20,001 points of a uniform one), both ends included.
@@ -263,28 +312,35 @@ def realised_ratio(path: FlatPath, bounds: Bounds, timing: TabulatedTiming | Uni
     s, sd, sdd = timing.evaluate(t)
     eps = 1e-6
     lo, hi = np.clip(s - eps, 0, 1), np.clip(s + eps, 0, 1)
+    steering_velocity = _check(path, cartesian, steering_velocity)
     worst = 0.0
     for (_, f, vmax, amax), (_, fa, _, _), (_, fb, _, _) in zip(
-            _per_unit_s(path, bounds, s), _per_unit_s(path, bounds, lo), _per_unit_s(path, bounds, hi), strict=True):
-        worst = max(worst, float(np.max(np.abs(f * sd))) / vmax)
+            _per_unit_s(path, cartesian, steering_velocity, s), _per_unit_s(path, cartesian, steering_velocity, lo),
+            _per_unit_s(path, cartesian, steering_velocity, hi), strict=True):
+        if vmax is not None:
+            worst = max(worst, float(np.max(np.abs(f * sd))) / vmax)
         if amax is not None:
             fp = (fb - fa) / np.where(hi > lo, hi - lo, 1.0)
             worst = max(worst, float(np.max(np.abs(fp * sd**2 + f * sdd))) / amax)
     return worst
 
 
-def _grid_timing(path: FlatPath, bounds: Bounds, samples: int) -> TabulatedTiming:
+def _grid_timing(path: FlatPath, cartesian: CartesianLimits, steering_velocity: float | None,
+                 samples: int) -> TabulatedTiming:
     """The reachability passes of :func:`time_optimal_timing` on ``samples`` grid points."""
     s = np.linspace(0.0, 1.0, int(samples))
     ds = float(s[1] - s[0])
-    rows = _per_unit_s(path, bounds, s)
+    rows = _per_unit_s(path, cartesian, steering_velocity, s)
     big = 1e300
     xcap = np.full(s.size, big)
     for _, f, vmax, _ in rows:
+        if vmax is None:
+            continue
         af = np.abs(f)
         xcap = np.minimum(xcap, np.where(af > 0, (vmax / np.where(af > 0, af, 1.0)) ** 2, big))
     eps = 1e-6
-    shifted = (_per_unit_s(path, bounds, np.clip(s - eps, 0, 1)), _per_unit_s(path, bounds, np.clip(s + eps, 0, 1)))
+    shifted = (_per_unit_s(path, cartesian, steering_velocity, np.clip(s - eps, 0, 1)),
+               _per_unit_s(path, cartesian, steering_velocity, np.clip(s + eps, 0, 1)))
     accel = [(f, shifted[0][k][1], shifted[1][k][1], amax)
              for k, (_, f, _, amax) in enumerate(rows) if amax is not None]
     if not accel:
@@ -311,7 +367,8 @@ def _grid_timing(path: FlatPath, bounds: Bounds, samples: int) -> TabulatedTimin
     sd = np.sqrt(np.maximum(x, 0.0))
     denom = sd[1:] + sd[:-1]
     if np.any(denom <= 0.0):
-        raise InvalidInput(f"cannot time {path!r} under {bounds!r}: the path speed vanishes on a segment")
+        raise InvalidInput(f"cannot time {path!r} under {cartesian!r}, steering_velocity={steering_velocity!r}: "
+                           "the path speed vanishes on a segment")
     t = np.concatenate(([0.0], np.cumsum(2.0 * ds / denom)))
     return TabulatedTiming(s=s, t=t, sdot=sd)
 

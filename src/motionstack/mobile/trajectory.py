@@ -3,8 +3,10 @@
 Examples
 --------
 >>> import numpy as np
->>> from motionstack.mobile import Bounds, CarLike, plan_trajectory
->>> traj = plan_trajectory(CarLike(), [1, 1, 0, 0], [4, 4, 0, 0], bounds=Bounds(v_max=1.0, omega_max=1.0))
+>>> from motionstack.limits import CartesianLimits
+>>> from motionstack.mobile import CarLike, plan_trajectory
+>>> traj = plan_trajectory(CarLike(), [1, 1, 0, 0], [4, 4, 0, 0],
+...                        cartesian=CartesianLimits(linear_velocity=1.0), steering_velocity=1.0)
 >>> smp = traj.sample(np.linspace(0.0, traj.duration, 5))
 >>> bool(np.max(np.abs(smp.v)) <= 1.0 + 1e-9 and np.max(np.abs(smp.omega)) <= 1.0 + 1e-9)
 True
@@ -18,16 +20,17 @@ from typing import Literal
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..errors import InvalidInput
+from ..limits import CartesianLimits
+from ..trajectory import Samples
 from ..validation import FloatArray, check_choice
 from .angles import wrap_angle
 from .flat_path import FlatPath, plan_path
 from .models import VehicleModel
 from .timing_law import (
-    Bounds,
     TabulatedTiming,
     UniformTiming,
     as_times,
+    check_limits,
     time_optimal_timing,
     uniform_timing,
 )
@@ -36,26 +39,33 @@ __all__ = ["MobileSamples", "MobileTrajectory", "plan_trajectory"]
 
 
 @dataclass(frozen=True, slots=True, eq=False)
-class MobileSamples:
-    """Sampled vehicle motion; every array has shape (N,).
+class MobileSamples(Samples):
+    """Sampled vehicle motion: the shared :class:`~motionstack.trajectory.Samples` with the vehicle's channels.
 
-    Attributes: ``t`` (s), ``x, y`` (m), ``theta`` (rad, continuous), ``phi`` (rad: steering
-    of a car, front wheel angle of a rhombic vehicle, else 0), ``v`` (m/s, signed), ``omega``
-    (rad/s: yaw rate, or a car's steering rate), ``s`` and ``sdot`` (path parameter, 1/s).
+    Every array has shape (N,), the sample axis first.
+
+    Attributes
+    ----------
+    t : ndarray, shape (N,)
+        Times, s.
+    x, y : ndarray, shape (N,)
+        Position of the reference point (rear axle, centre), m.
+    theta : ndarray, shape (N,)
+        Heading, rad (continuous).
+    phi : ndarray, shape (N,)
+        Steering of a car, front wheel angle of a rhombic vehicle, else 0; rad.
+    v : ndarray, shape (N,)
+        Driving speed, m/s (signed, negative in reverse).
+    omega : ndarray, shape (N,)
+        The model's second input: the yaw rate, or a car's steering rate; rad/s.
     """
 
-    t: FloatArray
     x: FloatArray
     y: FloatArray
     theta: FloatArray
     phi: FloatArray
     v: FloatArray
     omega: FloatArray
-    s: FloatArray
-    sdot: FloatArray
-
-    def __len__(self) -> int:
-        return int(self.t.shape[0])
 
     def table(self) -> FloatArray:
         """Columns t, x, y, θ, φ, v, ω as an (N, 7) array."""
@@ -66,12 +76,16 @@ class MobileSamples:
 class MobileTrajectory:
     """A planned vehicle motion: ``path`` timed by ``timing``; ``sample(t)`` is vectorised.
 
-    Times outside ``[0, duration]`` clamp to the end configurations with zero inputs.
+    A :class:`~motionstack.trajectory.Trajectory` (``duration``, ``dof``, ``sample``) whose
+    samples are :class:`MobileSamples`. Times outside ``[0, duration]`` clamp to the end
+    configurations with zero inputs. ``cartesian`` and ``steering_velocity`` are the limits it
+    was timed under (``None`` when it was timed otherwise).
     """
 
     path: FlatPath
     timing: UniformTiming | TabulatedTiming
-    bounds: Bounds | None = None
+    cartesian: CartesianLimits | None = None
+    steering_velocity: float | None = None
 
     @property
     def model(self) -> VehicleModel:
@@ -84,6 +98,7 @@ class MobileTrajectory:
 
     @property
     def dof(self) -> int:
+        """Coordinates of the configuration: 3 (x, y, θ), or 4 with a car's steering φ."""
         return self.path.model.n
 
     @property
@@ -98,16 +113,15 @@ class MobileTrajectory:
         q = self.path.configuration(s)
         vt, wt = self.path.inputs(s)
         phi = self.path.steering(s)
-        return MobileSamples(t=tt, x=q[:, 0], y=q[:, 1], theta=q[:, 2], phi=phi, v=vt * sd, omega=wt * sd,
-                             s=s, sdot=sd)
+        return MobileSamples(t=tt, x=q[:, 0], y=q[:, 1], theta=q[:, 2], phi=phi, v=vt * sd, omega=wt * sd)
 
     def final_state(self) -> FloatArray:
         """(x, y, θ, φ) at the end (SI, θ canonical in (−π, π])."""
         q = self.path.configuration(1.0)[0]
         return np.array([q[0], q[1], float(wrap_angle(q[2])), float(self.path.steering(1.0)[0])])
 
-    def peaks(self, n: int = 4001) -> dict[str, float]:
-        """Largest |v| (m/s), |ω| (rad/s) and |φ| (rad) on a dense time grid."""
+    def peaks(self, *, n: int = 4001) -> dict[str, float]:
+        """Largest |v| (m/s), |ω| (rad/s) and |φ| (rad) on a dense time grid of ``n`` samples."""
         smp = self.sample(np.linspace(0.0, self.duration, n))
         return {"v": float(np.max(np.abs(smp.v))), "omega": float(np.max(np.abs(smp.omega))),
                 "steering": float(np.max(np.abs(smp.phi)))}
@@ -131,21 +145,40 @@ def plan_trajectory(
     start: ArrayLike,
     goal: ArrayLike,
     *,
-    bounds: Bounds,
+    cartesian: CartesianLimits,
+    steering_velocity: float | None = None,
     timing: Literal["uniform", "optimal"] = "uniform",
     gains: float | tuple[float, float] | None = None,
     reverse: bool = False,
     degree: int | None = None,
 ) -> MobileTrajectory:
-    """Plan a flat-output path (:func:`plan_path`) and time it under ``bounds``.
+    """Plan a flat-output path (:func:`plan_path`) and time it under the base's limits.
 
-    ``timing="uniform"`` gives s = t/T with the shortest T ([Chowdhury, Q. 1]);
-    ``"optimal"`` the time-optimal non-uniform s(t). Raises what :func:`plan_path`,
-    :func:`uniform_timing` and :func:`time_optimal_timing` raise.
+    Parameters
+    ----------
+    model : VehicleModel
+    start, goal : array_like
+        Configurations (x, y, θ[, φ]), m and rad.
+    cartesian : CartesianLimits
+        The base's Cartesian limits: ``linear_velocity`` bounds |v| (m/s),
+        ``angular_velocity`` the yaw rate (rad/s), ``linear_acceleration`` and
+        ``angular_acceleration`` their rates (m/s², rad/s²); ``None`` = unbounded.
+    steering_velocity : float, optional
+        A car's steering-rate bound |φ̇|, rad/s (the car's second input; cars only).
+    timing : {"uniform", "optimal"}
+        ``"uniform"`` gives s = t/T with the shortest T ([Chowdhury, Q. 1]); ``"optimal"``
+        the time-optimal non-uniform s(t).
+    gains, reverse, degree
+        As :func:`plan_path`.
+
+    Raises
+    ------
+    InvalidInput
+        What :func:`plan_path`, :func:`uniform_timing` and :func:`time_optimal_timing` raise.
     """
     check_choice("timing", timing, ("uniform", "optimal"))
-    if not isinstance(bounds, Bounds):
-        raise InvalidInput(f"`bounds` must be a Bounds(v_max=…, omega_max=…), got {type(bounds).__name__}")
+    steering_velocity = check_limits(model, cartesian, steering_velocity)
     path = plan_path(model, start, goal, gains=gains, reverse=reverse, degree=degree)
-    law = uniform_timing(path, bounds) if timing == "uniform" else time_optimal_timing(path, bounds)
-    return MobileTrajectory(path=path, timing=law, bounds=bounds)
+    law = (uniform_timing(path, cartesian, steering_velocity=steering_velocity) if timing == "uniform"
+           else time_optimal_timing(path, cartesian, steering_velocity=steering_velocity))
+    return MobileTrajectory(path=path, timing=law, cartesian=cartesian, steering_velocity=steering_velocity)

@@ -10,7 +10,8 @@ Examples
 --------
 >>> from motionstack.mobile import DifferentialDrive, IOLinearization, references
 >>> from motionstack.mobile.two_level import track_two_level
->>> res = track_two_level(DifferentialDrive(), references.circle(), IOLinearization(gains=(2.0, 2.0)), duration=5.0)
+>>> res = track_two_level(DifferentialDrive(), references.circle(), controller=IOLinearization(gains=(2.0, 2.0)),
+...                       duration=5.0)
 >>> res.max_error < 0.05
 True
 """
@@ -68,13 +69,13 @@ class Motor:
 def track_two_level(
     model: DifferentialDrive,
     reference: Reference,
-    controller: IOLinearization | None = None,
     *,
+    controller: IOLinearization | None = None,
     pid: WheelPID | None = None,
     motor: Motor | None = None,
     duration: float = 10.0,
     perturbation: Perturbation | None = None,
-    rate: float = 1000.0,
+    period: float = 1e-3,
     settle_tol: float = 0.02,
 ) -> TrackingResult:
     """Simulate high-level IO linearisation over per-wheel PID loops (solve_ivp, LSODA: the wheel loops are stiff).
@@ -82,6 +83,24 @@ def track_two_level(
     Returns a :class:`TrackingResult` whose ``extras`` hold ``wheel_reference`` and
     ``wheel_speed`` (N, 2) as (right, left), rad/s. Perturbations: initial offset, noise
     added to the wheel-speed references (rad/s), slip on the delivered wheel motion.
+
+    Parameters
+    ----------
+    model : DifferentialDrive
+    reference : Reference
+    controller : IOLinearization, optional
+        The high-level law; default ``IOLinearization()``.
+    pid : WheelPID, optional
+        The wheel speed loops; default ``WheelPID()``.
+    motor : Motor, optional
+        The wheel drives; default ``Motor()``.
+    duration : float
+        Simulated time, s (> 0).
+    perturbation : Perturbation, optional
+    period : float
+        Output sample period, s (default 1 ms).
+    settle_tol : float
+        Error band of ``settled_time``, m.
 
     Raises
     ------
@@ -99,9 +118,10 @@ def track_two_level(
     motor = Motor() if motor is None else motor
     pert = Perturbation() if perturbation is None else perturbation
     T = as_positive_scalar("duration", duration)
-    fs = as_positive_scalar("rate", rate)
-    check_sample_budget(sample_count(T, 1.0 / fs), dof=3, what=f"simulating {T:.4g} s at {fs:g} Hz",
-                        hint="shorten `duration` or lower `rate`")
+    h = as_positive_scalar("period", period)
+    fs = 1.0 / h                                    # samples per second: the grid is m steps of `period`
+    check_sample_budget(sample_count(T, h), dof=3, what=f"simulating {T:.4g} s at a period of {h:g} s",
+                        hint="shorten `duration` or give a longer `period`")
     m = max(int(round(T * fs)), 1)
     t = np.linspace(0.0, m / fs, m + 1)
     q0 = initial_state(model, reference, ctrl, pert)
