@@ -152,8 +152,7 @@ def retime_command(
     import numpy as np
     from scipy.interpolate import CubicSpline
 
-    from ..dynamics import time_optimal
-    from ..dynamics.speed_limits import speed_limit_curves
+    from ..dynamics import speed_limit_curves, time_optimal
 
     outputs = motion_outputs(out=out, plot=plot, report=report, animate=animate, animate_frames=animate_frames,
                              inputs=[waypoints, urdf, limits_file])

@@ -7,6 +7,8 @@
 - :func:`time_optimal` — TOPP-RA reachability analysis with velocity, acceleration,
   torque (and torque–speed curves), TCP speed and jerk limits, verified at every 1 ms
   sample.
+- :func:`speed_limit_curves` — each constraint's own limit on the path speed along a
+  time-optimal result (the curves ``motionstack retime --plot`` draws).
 
 Examples
 --------
@@ -21,20 +23,34 @@ Examples
 
 Every timed result is the trajectory it computed (``res.duration``, ``res.dof``,
 ``res.sample(t)``) and carries its ``report`` and ``warnings``.
+
+The names load on first use (:mod:`motionstack.lazy_exports`): importing the package
+compiles nothing until a name is used.
 """
 
-from .actuator import TorqueSpeedCurve
-from .optimal_timing import BindingSpan, TimeOptimalResult, time_optimal
-from .path import JointPath, PathGeometry, as_path
-from .path_dynamics import PathDynamics, path_dynamics
-from .retimed import RetimedTrajectory, identity_timing
-from .scaling import (
-    StretchedTrajectory,
-    UniformScaling,
-    VariableScaling,
-    scale_uniform,
-    scale_variable,
-)
+from typing import TYPE_CHECKING
+
+from ..lazy_exports import lazy_exports
+
+_EXPORTS = {
+    "BindingSpan": "optimal_timing",
+    "JointPath": "path",
+    "PathDynamics": "path_torques",
+    "PathGeometry": "path",
+    "RetimedTrajectory": "retimed",
+    "StretchedTrajectory": "scaling",
+    "TimeOptimalResult": "optimal_timing",
+    "TorqueSpeedCurve": "actuator",
+    "UniformScaling": "scaling",
+    "VariableScaling": "scaling",
+    "as_path": "path",
+    "identity_timing": "retimed",
+    "path_dynamics": "path_torques",
+    "scale_uniform": "scaling",
+    "scale_variable": "scaling",
+    "speed_limit_curves": "speed_limits",
+    "time_optimal": "optimal_timing",
+}
 
 __all__ = [
     "BindingSpan",
@@ -52,5 +68,23 @@ __all__ = [
     "path_dynamics",
     "scale_uniform",
     "scale_variable",
+    "speed_limit_curves",
     "time_optimal",
 ]
+
+if TYPE_CHECKING:
+    from .actuator import TorqueSpeedCurve
+    from .optimal_timing import BindingSpan, TimeOptimalResult, time_optimal
+    from .path import JointPath, PathGeometry, as_path
+    from .path_torques import PathDynamics, path_dynamics
+    from .retimed import RetimedTrajectory, identity_timing
+    from .scaling import (
+        StretchedTrajectory,
+        UniformScaling,
+        VariableScaling,
+        scale_uniform,
+        scale_variable,
+    )
+    from .speed_limits import speed_limit_curves
+
+__getattr__, __dir__ = lazy_exports(__name__, globals(), _EXPORTS)

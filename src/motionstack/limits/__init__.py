@@ -1,27 +1,43 @@
 """Limits and the constraint layer.
 
 :class:`JointLimits` and :class:`CartesianLimits` are the specifications; the constraint
-objects (:mod:`.constraint` the base, :mod:`.joint_constraints`, :mod:`.tool_constraints`)
+objects (:mod:`.constraint` the base, :mod:`.joint_constraint`, :mod:`.tool_constraints`)
 evaluate them (and torque and user-defined bounds) as ratios to their limit on samples or
 exact peaks, name the first violation and give the uniform time scale that satisfies them;
 :mod:`.constraint_report` evaluates a list of them at once. Every verifier and stretcher in
 motionstack uses this layer, and ``motionstack.dynamics`` uses their path form.
+
+The names load on first use (:mod:`motionstack.lazy_exports`).
 """
 
-from .binding import Binding
-from .cartesian_limits import CartesianLimits
-from .check import check_samples, find_violations
-from .constraint import LIMIT_RTOL, Constraint, DynamicModel, Evaluation, PathForm, Violation
-from .constraint_report import ConstraintReport, evaluate, verify
-from .joint_constraints import (
-    JointDerivativeConstraint,
-    JointPositionConstraint,
-    JointTorqueConstraint,
-    joint_constraints,
-    uniform_torque_scale,
-)
-from .joint_limits import JointLimits
-from .tool_constraints import TcpConstraint, UserConstraint, tcp_constraints
+from typing import TYPE_CHECKING
+
+from ..lazy_exports import lazy_exports
+
+_EXPORTS = {
+    "LIMIT_RTOL": "constraint",
+    "Binding": "binding",
+    "CartesianLimits": "cartesian_limits",
+    "Constraint": "constraint",
+    "ConstraintReport": "constraint_report",
+    "DynamicModel": "constraint",
+    "Evaluation": "constraint",
+    "JointDerivativeConstraint": "joint_constraint",
+    "JointLimits": "joint_limits",
+    "JointPositionConstraint": "joint_constraint",
+    "JointTorqueConstraint": "joint_constraint",
+    "PathForm": "constraint",
+    "TcpConstraint": "tool_constraints",
+    "UserConstraint": "tool_constraints",
+    "Violation": "constraint",
+    "check_samples": "check",
+    "evaluate": "constraint_report",
+    "find_violations": "check",
+    "joint_constraints": "joint_constraint",
+    "tcp_constraints": "tool_constraints",
+    "uniform_torque_scale": "joint_constraint",
+    "verify": "constraint_report",
+}
 
 __all__ = [
     "LIMIT_RTOL",
@@ -47,3 +63,21 @@ __all__ = [
     "uniform_torque_scale",
     "verify",
 ]
+
+if TYPE_CHECKING:
+    from .binding import Binding
+    from .cartesian_limits import CartesianLimits
+    from .check import check_samples, find_violations
+    from .constraint import LIMIT_RTOL, Constraint, DynamicModel, Evaluation, PathForm, Violation
+    from .constraint_report import ConstraintReport, evaluate, verify
+    from .joint_constraint import (
+        JointDerivativeConstraint,
+        JointPositionConstraint,
+        JointTorqueConstraint,
+        joint_constraints,
+        uniform_torque_scale,
+    )
+    from .joint_limits import JointLimits
+    from .tool_constraints import TcpConstraint, UserConstraint, tcp_constraints
+
+__getattr__, __dir__ = lazy_exports(__name__, globals(), _EXPORTS)

@@ -13,7 +13,7 @@ from collections.abc import Iterable
 from ..trajectory import JointSamples
 from .constraint import JOINT_QUANTITIES, LIMIT_RTOL, Violation
 from .constraint_report import evaluate, verify
-from .joint_constraints import joint_constraints
+from .joint_constraint import joint_constraints
 from .joint_limits import JointLimits
 
 __all__ = ["check_samples", "find_violations"]
