@@ -39,8 +39,8 @@ def fixed_target(_t: float) -> MotionState:
 
 
 def ours(cycles: int, target, sync: str) -> tuple[np.ndarray, float, OnlineGenerator]:
-    otg = OnlineGenerator(DOF, JointLimits(velocity=[V] * DOF, acceleration=[A] * DOF, jerk=[J] * DOF), PERIOD,
-                          synchronization=sync)
+    otg = OnlineGenerator(DOF, JointLimits(velocity=[V] * DOF, acceleration=[A] * DOF, jerk=[J] * DOF),
+                          period=PERIOD, sync=sync)
     state = MotionState(np.zeros(DOF))
     out = np.empty((cycles, 3, DOF))
     goals = [target(k * PERIOD) for k in range(cycles)]

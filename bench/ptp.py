@@ -142,7 +142,7 @@ def main() -> None:
     t = np.arange(0.0, ours_traj.duration, 1e-3)
     st = best_of(lambda: ours_traj.sample(t), repeat=20)
     print(f"motionstack sample: {st / t.size * 1e9:8.1f} ns per {DOF}-DOF sample "
-          f"({t.size} samples, {ours_traj.synchronization} synchronised)")
+          f"({t.size} samples, {ours_traj.sync} synchronised)")
     tt = point_to_point(q0[i], q1[i], limits=lim, law="double_s", sync="time")
     stt = best_of(lambda: tt.sample(t), repeat=20)
     print(f"  (time-synchronised, per-joint profiles: {stt / t.size * 1e9:8.1f} ns/sample)")

@@ -46,7 +46,7 @@ def main() -> None:
         peak_a = traj.peak["acceleration"][0] / DEG
         print(
             f"{law:<10} {scaling.by_limit['velocity'][0]:9.3f} {scaling.by_limit['acceleration'][0]:9.3f} "
-            f"{traj.duration:7.3f}  {traj.binding:<12} {peak_v:8.2f} {peak_a:8.2f}"
+            f"{traj.duration:7.3f}  {traj.binding.quantity:<12} {peak_v:8.2f} {peak_a:8.2f}"
         )
     figure = out / "kinematic_scaling.png"
     _draw(trajectories, figure)

@@ -36,9 +36,9 @@ def main() -> None:
     for label, options in cases:
         method = label.split()[0]
         if method in ("353", "434"):  # start, lift-off, set-down, goal
-            traj = interpolate(Q[[0, 1, 3, 4]], method, times=[T[0], T[1], T[3], T[4]], **options)
+            traj = interpolate(Q[[0, 1, 3, 4]], method=method, times=[T[0], T[1], T[3], T[4]], **options)
         else:
-            traj = interpolate(Q, method, times=T, **options)
+            traj = interpolate(Q, method=method, times=T, **options)
         peak = traj.peak
         v = np.degrees(traj.knot_velocities[:, 0])
         print(f"{label:<18}{'yes' if traj.passes_through_points else 'near':>8}"
@@ -54,7 +54,7 @@ def main() -> None:
     lim = JointLimits(velocity=np.radians(30.0), acceleration=np.radians(60.0))
     print("\ntimes from limits (30 °/s, 60 °/s²): duration of each method")
     for method in ("cubic", "spline", "lspb", "tvp"):
-        traj = interpolate(Q, method, limits=lim)
+        traj = interpolate(Q, method=method, limits=lim)
         peak = traj.peak
         print(f"  {method:<8}{traj.duration:8.3f} s   peak v {np.degrees(peak['velocity'][0]):6.2f} °/s, "
               f"peak a {np.degrees(peak['acceleration'][0]):6.2f} °/s²")

@@ -62,7 +62,7 @@ def test_profile_table_and_plot(tmp_path):
 def test_ptp_json():
     r = run("ptp", "--q0", "0,0,0", "--q1", "1,-2,0.5", "--vmax", "2", "--amax", "5", "--jmax", "50", "--json")
     out = json.loads(r.stdout)
-    assert out["synchronization"] == "phase"
+    assert out["sync"] == "phase"
     assert out["duration"] == pytest.approx(2 / 2 + 2 / 5 + 5 / 50, rel=1e-12)
     assert out["peak"]["velocity"] == pytest.approx([1.0, 2.0, 0.5], rel=1e-9)
 

@@ -85,7 +85,7 @@ def test_durations_equal_ruckig_with_asymmetric_limits(kind):
         solved += 1
         m = point_to_point(q0, q1, limits=lim, v0=v0, a0=a0, v1=v1, a1=a1)
         assert m.duration == pytest.approx(ref, abs=DT_TOL)
-        assert m.law == "double_s" and m.synchronization == "time"
+        assert m.law == "double_s" and m.sync == "time"
         s = m.sample(np.array([0.0, m.duration]))
         np.testing.assert_allclose(s.q, [q0, q1], rtol=0, atol=STATE_TOL)
         np.testing.assert_allclose(s.qd, [v0, v1], rtol=0, atol=STATE_TOL)
@@ -212,7 +212,7 @@ def test_a_given_duration_with_asymmetric_limits():
                       acceleration_max=[6.0, 2.0], jerk=[60.0, 60.0])
     fastest = point_to_point([0.0, 0.0], [2.0, -1.0], limits=lim)
     slower = point_to_point([0.0, 0.0], [2.0, -1.0], limits=lim, duration=fastest.duration * 1.5)
-    assert slower.duration == pytest.approx(fastest.duration * 1.5, rel=1e-12) and slower.binding == "duration"
+    assert slower.duration == pytest.approx(fastest.duration * 1.5, rel=1e-12) and slower.binding is None
     assert_within_signed_limits(slower, lim)
     np.testing.assert_allclose(slower.sample(np.array([slower.duration])).q[0], [2.0, -1.0], atol=STATE_TOL)
     with pytest.raises(LimitViolation, match="shorter than"):

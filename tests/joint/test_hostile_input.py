@@ -32,7 +32,7 @@ def test_huge_jerk_to_acceleration_ratio_is_timed():
 
 def test_tvp_without_times_reproducer():
     lim = JointLimits(velocity=[0.990902], acceleration=[17.541142])
-    traj = interpolate([-0.62184, 0.201333, 0.192752, -0.121527], "tvp", limits=lim)
+    traj = interpolate([-0.62184, 0.201333, 0.192752, -0.121527], method="tvp", limits=lim)
     assert traj.peak["acceleration"][0] <= lim.acceleration[0] * (1 + 1e-9)
     assert traj.peak["velocity"][0] <= lim.velocity[0] * (1 + 1e-9)
     assert traj.duration == pytest.approx(1.3173660477443423, rel=1e-12)
@@ -45,7 +45,7 @@ def test_tvp_without_times_random_knot_sets():
         n, dof = int(rng.integers(3, 7)), int(rng.integers(1, 4))
         q = rng.uniform(-1.0, 1.0, (n, dof))
         lim = JointLimits(velocity=rng.uniform(0.2, 3.0, dof), acceleration=rng.uniform(0.5, 30.0, dof))
-        traj = interpolate(q, "tvp", limits=lim)
+        traj = interpolate(q, method="tvp", limits=lim)
         assert np.all(traj.peak["acceleration"] <= lim.acceleration * (1 + 1e-9))
         t = np.linspace(0.0, traj.duration, 4001)
         assert np.all(np.max(np.abs(traj.sample(t).qdd), axis=0) <= lim.acceleration * (1 + 1e-9))
@@ -66,7 +66,7 @@ def test_zero_length_pieces_are_not_part_of_the_trajectory():
 def test_limit_violation_hint_without_times_does_not_say_omit_times():
     from motionstack.timing.extrema import verify_limits
 
-    traj = interpolate([0.0, 1.0], "spline", times=[0.0, 1.0])
+    traj = interpolate([0.0, 1.0], method="spline", times=[0.0, 1.0])
     with pytest.raises(LimitViolation, match="omit `times`"):
         verify_limits(traj.piecewise, JointLimits(velocity=[0.1]), what="spline")
 

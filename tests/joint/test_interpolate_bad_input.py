@@ -28,11 +28,11 @@ LIM = JointLimits(velocity=1.0, acceleration=2.0)
         ({"points": ["a", "b"]}, r"`points` must be numeric"),
         ({"method": "akima"}, r"unknown `method` 'akima'; choose one of: polynomial, cubic, spline, lspb, tvp, 353, 434"),
         ({"method": "spline", "bc": "not-a-knot"}, r"unknown `bc` 'not-a-knot'; choose one of: clamped, natural, periodic"),
-        ({"method": "spline", "velocities": [0] * 5}, r"method 'spline' takes no option `velocities`; its options are: `bc`, `v_start`, `v_end`"),
+        ({"method": "spline", "velocities": [0] * 5}, r"method 'spline' takes no option `velocities`; its options are: `bc`, `v0`, `v1`"),
         ({"method": "polynomial", "acceleration": 1.0}, r"method 'polynomial' takes no option `acceleration`; its options are: none"),
         ({"method": "spline", "bc": "periodic"}, r"periodic ends need the last point equal to the first, but joint 1 has points\[0, 0\]"),
-        ({"method": "spline", "bc": "natural", "v_start": 1.0}, r"`v_start` only apply to bc='clamped'"),
-        ({"method": "spline", "v_start": [0.0, 0.0]}, r"`v_start` expected a scalar or 1 values"),
+        ({"method": "spline", "bc": "natural", "v0": 1.0}, r"`v0` only apply to bc='clamped'"),
+        ({"method": "spline", "v0": [0.0, 0.0]}, r"`v0` expected a scalar or 1 values"),
         ({"method": "cubic", "velocities": [0.0, 0.0, 0.0]}, r"`velocities` expected shape \(5, 1\)"),
         ({"method": "cubic", "velocities": [0.0, np.inf, 0.0, 0.0, 0.0]}, r"`velocities\[1\]` must be finite"),
         ({"method": "lspb", "acceleration": -1.0}, r"`acceleration\[0\]` must be finite and > 0"),
@@ -50,15 +50,15 @@ LIM = JointLimits(velocity=1.0, acceleration=2.0)
 def test_invalid_input(kwargs, fragment):
     args = {"times": T, "points": Q, "method": "spline", **kwargs}
     with pytest.raises(InvalidInput, match=fragment):
-        interpolate(args.pop("points"), args.pop("method"), times=args.pop("times"), **args)
+        interpolate(args.pop("points"), method=args.pop("method"), times=args.pop("times"), **args)
 
 
 @pytest.mark.parametrize(
     ("method", "options", "fragment"),
     [
         ("cubic", {"velocities": [0.0, 2.0, 0.0, 0.0, 0.0]}, r"`velocities\[1, 0\]` = 2.0 \(knot 1, joint 1\) exceeds the velocity limit 1.0, so no timing can meet"),
-        ("spline", {"v_end": -3.0}, r"`v_end\[0\]` = -3.0 \(joint 1\) exceeds the velocity limit"),
-        ("353", {"a_start": 5.0}, r"`a_start\[0\]` = 5.0 \(joint 1\) exceeds the acceleration limit 2.0"),
+        ("spline", {"v1": -3.0}, r"`v1\[0\]` = -3.0 \(joint 1\) exceeds the velocity limit"),
+        ("353", {"a0": 5.0}, r"`a0\[0\]` = 5.0 \(joint 1\) exceeds the acceleration limit 2.0"),
         ("lspb", {"acceleration": 3.0}, r"`acceleration\[0\]` = 3.0 \(joint 1\) exceeds the acceleration limit"),
     ],
 )
@@ -66,40 +66,40 @@ def test_limits_no_timing_can_meet(method, options, fragment):
     q = Q[[0, 1, 3, 4]] if method == "353" else Q
     for times in (None, [0, 2, 8, 10] if method == "353" else T):
         with pytest.raises(InvalidInput, match=fragment):
-            interpolate(q, method, limits=LIM, times=times, **options)
+            interpolate(q, method=method, limits=LIM, times=times, **options)
 
 
 def test_point_outside_the_joint_range():
     lim = JointLimits(velocity=1.0, acceleration=2.0, position_min=-1.0, position_max=0.6)
     with pytest.raises(InvalidInput, match=r"`points\[4, 0\]` = 0.698.* \(knot 4, joint 1\) is above `limits.position_max\[0\]` = 0.6"):
-        interpolate(Q, "spline", limits=lim)
+        interpolate(Q, method="spline", limits=lim)
 
 
 def test_repeated_point_without_times():
     with pytest.raises(InvalidInput, match=r"`points` rows 1 and 2 are equal, so segment 1 has no motion"):
-        interpolate([0.0, 1.0, 1.0, 2.0], "spline", limits=LIM)
+        interpolate([0.0, 1.0, 1.0, 2.0], method="spline", limits=LIM)
     with pytest.raises(InvalidInput, match=r"rows 1 and 2 are equal, so move 1 has no motion"):
-        interpolate([0.0, 1.0, 1.0, 2.0], "tvp", limits=LIM)
+        interpolate([0.0, 1.0, 1.0, 2.0], method="tvp", limits=LIM)
 
 
 def test_tvp_accel_time_needs_times():
     with pytest.raises(InvalidInput, match=r"`accel_time` needs `times`"):
-        interpolate(Q, "tvp", limits=LIM, accel_time=0.5)
+        interpolate(Q, method="tvp", limits=LIM, accel_time=0.5)
 
 
 def test_lspb_blends_that_do_not_fit():
     with pytest.raises(LimitViolation, match=r"blends of joint 1 do not fit in segment \d with acceleration 0.01; these knot times need at least \d+\.\d+ — hint: raise `acceleration\[0\]`"):
-        interpolate(Q, "lspb", acceleration=0.01, times=T)
+        interpolate(Q, method="lspb", acceleration=0.01, times=T)
 
 
 def test_lspb_exact_via_blends_that_do_not_fit():
     with pytest.raises(LimitViolation, match=r"around a via point|do not fit"):
-        interpolate(Q, "lspb", acceleration=0.06, exact_via=True, times=T)
+        interpolate(Q, method="lspb", acceleration=0.06, exact_via=True, times=T)
 
 
 def test_tvp_acceleration_bound_unreachable():
     with pytest.raises(LimitViolation, match=r"tvp: joint 1 needs acceleration .* even with the longest ramp"):
-        interpolate(Q, "tvp", acceleration=1e-3, times=T)
+        interpolate(Q, method="tvp", acceleration=1e-3, times=T)
 
 
 @pytest.mark.parametrize(
@@ -108,8 +108,8 @@ def test_tvp_acceleration_bound_unreachable():
         ({"limits": JointLimits(velocity=1.0)}, r"JointLimits must give `acceleration`"),
         ({"limits": "fast"}, r"`limits` must be a motionstack.JointLimits, got str"),
         ({"bc": "free"}, r"unknown `bc` 'free'"),
-        ({"bc": "natural", "v_end": 0.0}, r"only apply to bc='clamped'"),
-        ({"v_start": 2.0}, r"`v_start\[0\]` = 2.0 exceeds the velocity limit 1.0"),
+        ({"bc": "natural", "v1": 0.0}, r"only apply to bc='clamped'"),
+        ({"v0": 2.0}, r"`v0\[0\]` = 2.0 exceeds the velocity limit 1.0"),
         ({"times": [0, 1, 1, 2, 3]}, r"knot 2 has times\[2\] = 1.0 <= times\[1\] = 1.0"),
         ({"points": [[0.0]]}, r"at least 2 knots"),
         ({"bc": "periodic"}, r"periodic ends need the last point equal to the first"),

@@ -28,7 +28,7 @@ def points_for(method):
 @pytest.mark.parametrize("method", METHODS)
 def test_times_from_limits_respect_and_touch_the_limits(method):
     """Times omitted: as fast as the limits allow (one limit touched), never beyond them."""
-    traj = interpolate(points_for(method), method, limits=LIM2)
+    traj = interpolate(points_for(method), method=method, limits=LIM2)
     s, v, a = dense_peaks(traj)
     assert np.all(v <= LIM2.velocity * (1 + LIMIT_RTOL))
     assert np.all(a <= LIM2.acceleration * (1 + LIMIT_RTOL))
@@ -45,7 +45,7 @@ def test_times_from_limits_respect_and_touch_the_limits(method):
 
 
 def test_lspb_from_limits_blends_at_the_acceleration_limit():
-    traj = interpolate(Q2, "lspb", limits=LIM2)
+    traj = interpolate(Q2, method="lspb", limits=LIM2)
     c = traj.piecewise.coeffs
     for j in range(2):
         blends = 2 * np.abs(c[j, 0::2, 2])
@@ -55,12 +55,12 @@ def test_lspb_from_limits_blends_at_the_acceleration_limit():
 def test_given_times_that_break_the_limits_raise():
     lim = JointLimits(velocity=np.radians(5.0), acceleration=np.radians(100.0))
     with pytest.raises(LimitViolation, match=r"joint 1 velocity .* exceeds its limit .*\(segment \d, between knots"):
-        interpolate(Q2[:, 0], "spline", limits=lim, times=[0, 2, 4, 8, 10])
+        interpolate(Q2[:, 0], method="spline", limits=lim, times=[0, 2, 4, 8, 10])
 
 
 def test_given_times_within_limits_pass():
     lim = JointLimits(velocity=np.radians(20.0), acceleration=np.radians(20.0), position_min=-1.0, position_max=1.0)
-    traj = interpolate(Q2[:, 0], "spline", limits=lim, times=[0, 2, 4, 8, 10])
+    traj = interpolate(Q2[:, 0], method="spline", limits=lim, times=[0, 2, 4, 8, 10])
     assert traj.duration == 10.0
 
 
@@ -70,18 +70,18 @@ def test_position_range_checked_on_the_whole_curve():
     q = np.array([0, 0, 0, 0, 1, 0, 0, 0, 0], dtype=float)
     lim = JointLimits(position_min=-0.5, position_max=1.0)
     with pytest.raises(LimitViolation, match=r"position .* below its minimum"):
-        interpolate(q, "polynomial", limits=lim, times=t)
+        interpolate(q, method="polynomial", limits=lim, times=t)
 
 
 def test_jerk_limit_with_acceleration_steps_warns():
     lim = JointLimits(velocity=1.0, acceleration=2.0, jerk=100.0)
     with pytest.warns(LimitWarning, match="acceleration steps"):
-        interpolate(Q2[:, 0], "cubic", limits=lim)
+        interpolate(Q2[:, 0], method="cubic", limits=lim)
 
 
 def test_jerk_limit_respected_by_spline_scaling():
     lim = JointLimits(velocity=1.0, acceleration=2.0, jerk=1.0)
-    traj = interpolate(Q2[:, 0], "spline", limits=lim)
+    traj = interpolate(Q2[:, 0], method="spline", limits=lim)
     assert traj.peak["jerk"][0] <= 1.0 * (1 + LIMIT_RTOL)
     assert traj.peak["jerk"][0] == pytest.approx(1.0, rel=1e-6)
 
@@ -105,7 +105,7 @@ def test_min_time_spline_respects_limits_and_beats_uniform(bc, gain):
 
 def test_min_time_spline_uniform_reference_equals_interpolate_from_limits():
     res = min_time_spline(Q2, LIM2)
-    ref = interpolate(Q2, "spline", limits=LIM2)
+    ref = interpolate(Q2, method="spline", limits=LIM2)
     assert res.uniform_duration == pytest.approx(ref.duration, rel=1e-9)
 
 
@@ -132,11 +132,11 @@ def test_min_time_spline_two_knots_is_uniform():
 def test_given_times_take_acceleration_from_limits(method):
     """With times given, LSPB blends at the limit; TVP picks the shortest ramp within it."""
     lim = JointLimits(velocity=np.radians(20.0), acceleration=np.radians(30.0))
-    traj = interpolate(Q2[:, 0], method, limits=lim, times=[0, 2, 4, 8, 10])
+    traj = interpolate(Q2[:, 0], method=method, limits=lim, times=[0, 2, 4, 8, 10])
     assert traj.peak["acceleration"][0] <= lim.acceleration[0] * (1 + LIMIT_RTOL)
     assert traj.peak["acceleration"][0] == pytest.approx(lim.acceleration[0], rel=1e-9)
     if method == "tvp":
         # Shortest ramp: a slightly shorter one would exceed the acceleration bound.
         tau = traj.parameters["accel_time"]
-        shorter = interpolate(Q2[:, 0], "tvp", accel_time=tau * (1 - 1e-6), times=[0, 2, 4, 8, 10])
+        shorter = interpolate(Q2[:, 0], method="tvp", accel_time=tau * (1 - 1e-6), times=[0, 2, 4, 8, 10])
         assert shorter.peak["acceleration"][0] > lim.acceleration[0]

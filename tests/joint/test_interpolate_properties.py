@@ -46,7 +46,7 @@ def test_spline_through_points_c2_and_matches_scipy(data, bc):
     if bc == "periodic":
         q = q.copy()
         q[-1] = q[0]
-    traj = interpolate(q, "spline", bc=bc, times=t)
+    traj = interpolate(q, method="spline", bc=bc, times=t)
     sc = scale(q) * max(1.0, 1.0 / np.min(np.diff(t))) ** 2
     np.testing.assert_allclose(traj.knot_positions, q, atol=POS_ATOL * scale(q))
     for order in (0, 1, 2):
@@ -68,7 +68,7 @@ def test_through_the_points(data, method):
         t, q = t[:4], q[:4]
     if method == "polynomial" and q.shape[0] > 7:
         t, q = t[:7], q[:7]
-    traj = interpolate(q, method, times=t)
+    traj = interpolate(q, method=method, times=t)
     assert traj.duration == pytest.approx(t[-1] - t[0])
     cond = traj.condition_number or 1.0
     np.testing.assert_allclose(traj.knot_positions, q, atol=1e-12 * cond * scale(q) + POS_ATOL)
@@ -80,7 +80,7 @@ def test_through_the_points(data, method):
 @given(knots(), st.booleans())
 def test_lspb_accelerations_and_ends(data, exact):
     t, q = data
-    traj = interpolate(q, "lspb", exact_via=exact, times=t)
+    traj = interpolate(q, method="lspb", exact_via=exact, times=t)
     acc = traj.parameters["acceleration"]
     peak = traj.peak
     assert np.all(peak["acceleration"] <= acc * (1 + LIMIT_RTOL))
@@ -96,7 +96,7 @@ def test_lspb_accelerations_and_ends(data, exact):
 @given(knots())
 def test_tvp_ends_at_rest_and_keeps_duration(data):
     t, q = data
-    traj = interpolate(q, "tvp", times=t)
+    traj = interpolate(q, method="tvp", times=t)
     assert traj.duration == pytest.approx(t[-1] - t[0])
     s = traj.sample([0.0, traj.duration])
     np.testing.assert_allclose(s.q, q[[0, -1]], atol=POS_ATOL * scale(q))
@@ -111,7 +111,7 @@ def test_times_from_limits_never_exceed_them(data, method):
     if np.any(np.all(np.abs(np.diff(q, axis=0)) < 1e-3, axis=1)):
         return  # a segment without motion has no duration from the limits
     lim = JointLimits(velocity=np.linspace(0.5, 2.0, dof), acceleration=np.linspace(1.0, 4.0, dof))
-    traj = interpolate(q, method, limits=lim)
+    traj = interpolate(q, method=method, limits=lim)
     s = traj.sample(np.linspace(0.0, traj.duration, 5001))
     assert np.all(np.abs(s.qd) <= lim.velocity * (1 + LIMIT_RTOL))
     assert np.all(np.abs(s.qdd) <= lim.acceleration * (1 + LIMIT_RTOL))

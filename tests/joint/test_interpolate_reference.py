@@ -33,8 +33,8 @@ CONTINUOUS_ORDER = {"polynomial": 3, "cubic": 1, "spline": 2, "lspb": 1, "tvp": 
 
 def worked(method, **options):
     if method in ("353", "434"):
-        return interpolate(Q_THREE, method, times=T_THREE, **options)
-    return interpolate(Q_REF, method, times=T_REF, **options)
+        return interpolate(Q_THREE, method=method, times=T_THREE, **options)
+    return interpolate(Q_REF, method=method, times=T_REF, **options)
 
 
 def one_sided(pp, order):
@@ -73,7 +73,7 @@ def test_worked_example_every_method(method):
 
 def test_cubic_given_knot_velocities():
     """000 p. 68: cubics with q̇ = 0, −10, 10, 3, 0 °/s; accelerations by hand from REFERENCE §4."""
-    traj = interpolate(Q_REF, "cubic", velocities=V_GIVEN, times=T_REF)
+    traj = interpolate(Q_REF, method="cubic", velocities=V_GIVEN, times=T_REF)
     np.testing.assert_allclose(traj.knot_velocities[:, 0], V_GIVEN, rtol=0, atol=VEL_ATOL)
     np.testing.assert_allclose(traj.knot_positions[:, 0], Q_REF, rtol=0, atol=POS_ATOL)
     # Segment 1: a2 = (3·5 − 2·0 + 10)/2 = 12.5 °/s², a3 = (−10 + 0 − 10)/4 = −5 °/s³.
@@ -85,7 +85,7 @@ def test_cubic_given_knot_velocities():
 
 def test_cubic_sign_rule_velocities():
     """000 p. 69: slopes 5, −10, 7.5, 5 °/s give knot velocities 0, 0, 0, 6.25, 0 °/s."""
-    traj = interpolate(Q_REF, "cubic", times=T_REF)
+    traj = interpolate(Q_REF, method="cubic", times=T_REF)
     np.testing.assert_allclose(np.degrees(traj.knot_velocities[:, 0]), [0, 0, 0, 6.25, 0], rtol=0, atol=DEG_ATOL)
 
 
@@ -96,7 +96,7 @@ def test_spline_matches_scipy_cubic_spline(bc):
     q = Q_REF.copy()
     if bc == "periodic":
         q[-1] = q[0]
-    traj = interpolate(q, "spline", bc=bc, times=T_REF)
+    traj = interpolate(q, method="spline", bc=bc, times=T_REF)
     ref = interp.CubicSpline(T_REF, q, bc_type=bc)
     np.testing.assert_allclose(traj.knot_velocities[:, 0], ref(T_REF, 1), rtol=0, atol=1e-10)
     t = np.linspace(0.0, 10.0, 1001)
@@ -113,7 +113,7 @@ def test_spline_assigned_end_velocities_match_scipy_multi_joint():
     t = np.cumsum(rng.uniform(0.2, 1.5, 30))
     q = rng.normal(size=(30, 4))
     vs, ve = rng.normal(size=4), rng.normal(size=4)
-    traj = interpolate(q, "spline", v_start=vs, v_end=ve, times=t)
+    traj = interpolate(q, method="spline", v0=vs, v1=ve, times=t)
     ref = interp.CubicSpline(t, q, bc_type=((1, vs), (1, ve)))
     np.testing.assert_allclose(traj.knot_velocities, ref(t, 1), rtol=0, atol=1e-10)
 
@@ -121,7 +121,7 @@ def test_spline_assigned_end_velocities_match_scipy_multi_joint():
 def test_spline_reproduces_cubic_exactly():
     """A clamped spline with the true end slopes reproduces x³ (scipy's analytic reference)."""
     t = np.array([0.0, 0.3, 1.1, 1.5, 2.6, 3.0])
-    traj = interpolate(t**3, "spline", v_start=0.0, v_end=3 * 3.0**2, times=t)
+    traj = interpolate(t**3, method="spline", v0=0.0, v1=3 * 3.0**2, times=t)
     tt = np.linspace(0, 3, 301)
     s = traj.sample(tt)
     np.testing.assert_allclose(s.q[:, 0], tt**3, rtol=0, atol=1e-12)
@@ -186,8 +186,8 @@ def test_three_segment_degrees(method, degrees):
 
 @pytest.mark.parametrize("method", ["353", "434"])
 def test_three_segment_assigned_boundary_states(method):
-    bc = {"v_start": 0.3, "v_end": -0.2, "a_start": 0.5, "a_end": -0.1}
-    traj = interpolate(np.c_[Q_THREE, -Q_THREE], method, times=T_THREE, **bc)
+    bc = {"v0": 0.3, "v1": -0.2, "a0": 0.5, "a1": -0.1}
+    traj = interpolate(np.c_[Q_THREE, -Q_THREE], method=method, times=T_THREE, **bc)
     s = traj.sample([0.0, 10.0])
     np.testing.assert_allclose(s.qd[0], 0.3, atol=VEL_ATOL)
     np.testing.assert_allclose(s.qd[1], -0.2, atol=VEL_ATOL)
@@ -201,17 +201,17 @@ def test_three_segment_assigned_boundary_states(method):
 )
 def test_vandermonde_condition_number_table(n, cond):
     """000 p. 66: condition number of the Vandermonde matrix for t_i equally spaced on [0, 1]."""
-    traj = interpolate(np.zeros(n), "polynomial", times=np.linspace(0, 1, n))
+    traj = interpolate(np.zeros(n), method="polynomial", times=np.linspace(0, 1, n))
     assert traj.condition_number == pytest.approx(cond, rel=1e-3)
 
 
 def test_polynomial_warns_when_ill_conditioned():
     t = np.linspace(0.0, 5.0, 16)
     with pytest.warns(IllConditioned, match=r"condition number .* unreliable"):
-        interpolate(np.sin(t), "polynomial", times=t)
+        interpolate(np.sin(t), method="polynomial", times=t)
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        interpolate(Q_REF, "polynomial", times=T_REF)
+        interpolate(Q_REF, method="polynomial", times=T_REF)
 
 
 def test_polynomial_worked_example_coefficients():
@@ -224,7 +224,7 @@ def test_polynomial_worked_example_coefficients():
 def test_lspb_blends_and_near_passage():
     """000 p. 81: parabolic blends at ±a, straight lines between; via points missed by a·w²/8."""
     acc = np.radians(40.0)
-    traj = interpolate(Q_REF, "lspb", acceleration=acc, times=T_REF)
+    traj = interpolate(Q_REF, method="lspb", acceleration=acc, times=T_REF)
     w = traj.parameters["blend_widths"][:, 0]
     slopes = traj.parameters["slopes"][:, 0]
     # Every blend piece accelerates at exactly ±a; every straight piece has zero acceleration.
@@ -243,7 +243,7 @@ def test_lspb_blends_and_near_passage():
 
 def test_lspb_exact_via_passes_through():
     """004 Fig. 5.9: pseudo via points D, E around each via point; the path goes through it."""
-    traj = interpolate(Q_REF, "lspb", exact_via=True, acceleration=np.radians(60.0), times=T_REF)
+    traj = interpolate(Q_REF, method="lspb", exact_via=True, acceleration=np.radians(60.0), times=T_REF)
     assert traj.passes_through_points
     np.testing.assert_allclose(traj.knot_positions[:, 0], Q_REF, rtol=0, atol=POS_ATOL)
     # Each via point lies on a straight part: zero acceleration there.
@@ -253,7 +253,7 @@ def test_lspb_exact_via_passes_through():
 
 def test_tvp_lecture_trapezoid():
     """REFERENCE §2 TVP example: T = 4 s, Ta = 1 s, 0 → 30° cruises at 10 °/s."""
-    traj = interpolate(np.radians([0.0, 30.0]), "tvp", accel_time=1.0, times=[0.0, 4.0])
+    traj = interpolate(np.radians([0.0, 30.0]), method="tvp", accel_time=1.0, times=[0.0, 4.0])
     assert np.degrees(traj.peak["velocity"][0]) == pytest.approx(10.0, rel=1e-12)
     assert np.degrees(traj.peak["acceleration"][0]) == pytest.approx(10.0, rel=1e-12)
     assert traj.passes_through_points
@@ -275,10 +275,10 @@ def test_tvp_is_superposition_of_trapezoids(timing):
 
     q = np.radians(np.c_[[10.0, 20.0, 0.0, 30.0, 40.0], [0.0, 10.0, 30.0, 35.0, 20.0]])
     if timing == "times":
-        traj = interpolate(q, "tvp", times=T_REF)
+        traj = interpolate(q, method="tvp", times=T_REF)
         ramp = np.full(4, traj.parameters["accel_time"])
     else:
-        traj = interpolate(q, "tvp", limits=JointLimits(velocity=[1.0, 0.5], acceleration=[2.0, 1.0]))
+        traj = interpolate(q, method="tvp", limits=JointLimits(velocity=[1.0, 0.5], acceleration=[2.0, 1.0]))
         ramp = traj.parameters["ramp_times"]
     starts, durations = traj.parameters["starts"], traj.parameters["durations"]
     t = np.linspace(0, traj.duration, 4001)
@@ -290,7 +290,7 @@ def test_tvp_is_superposition_of_trapezoids(timing):
 
 def test_points_2d_and_shape_rule():
     q = np.c_[Q_REF, 2 * Q_REF, -Q_REF]
-    traj = interpolate(q, "spline", times=T_REF + 5.0)
+    traj = interpolate(q, method="spline", times=T_REF + 5.0)
     assert traj.start_time == 5.0
     np.testing.assert_allclose(traj.knot_times, T_REF)
     assert traj.sample(3.0).q.shape == (1, 3)

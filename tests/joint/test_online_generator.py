@@ -64,7 +64,7 @@ def assert_continuous(x: np.ndarray) -> None:
 
 # -- tracking a moving target -------------------------------------------------------------
 def test_tracks_a_moving_target_within_the_limits_at_every_cycle():
-    otg = OnlineGenerator(3, LIM, DT)
+    otg = OnlineGenerator(3, LIM, period=DT)
     x, steps = run(otg, MotionState(np.zeros(3)), lambda k: sinusoid(k * DT), 1500)
     assert otg.replans == 1500 and all(s.replanned for s in steps)  # the target moves every cycle
     assert_within_limits(x)
@@ -76,7 +76,7 @@ def test_tracks_a_moving_target_within_the_limits_at_every_cycle():
 
 def test_unsynchronised_tracking_equals_ruckig_state_by_state():
     ruckig = pytest.importorskip("ruckig")
-    otg = OnlineGenerator(3, LIM, DT, synchronization="none")
+    otg = OnlineGenerator(3, LIM, period=DT, sync="none")
     x, _ = run(otg, MotionState(np.zeros(3)), lambda k: sinusoid(k * DT), 800)
     gen = ruckig.Ruckig(3, DT)
     inp, out = ruckig.InputParameter(3), ruckig.OutputParameter(3)
@@ -124,7 +124,7 @@ def _ruckig_fixed(ruckig, start: MotionState, goal: MotionState, sync: bool = Tr
 def test_reaches_a_fixed_target_exactly_in_ruckigs_time(start):
     ruckig = pytest.importorskip("ruckig")
     cycles_ref, duration_ref, _ = _ruckig_fixed(ruckig, start, GOAL)
-    otg = OnlineGenerator(3, LIM, DT)
+    otg = OnlineGenerator(3, LIM, period=DT)
     x, steps = run(otg, start, lambda k: GOAL, cycles_ref)
     assert otg.duration == pytest.approx(duration_ref, abs=DURATION_ATOL)
     reached = [s.reached for s in steps]
@@ -141,14 +141,14 @@ def test_reaches_a_fixed_target_exactly_in_ruckigs_time(start):
 def test_unsynchronised_fixed_target_equals_ruckig_cycle_by_cycle():
     ruckig = pytest.importorskip("ruckig")
     cycles_ref, duration_ref, ref = _ruckig_fixed(ruckig, START, GOAL, sync=False)
-    otg = OnlineGenerator(3, LIM, DT, synchronization="none")
+    otg = OnlineGenerator(3, LIM, period=DT, sync="none")
     x, _ = run(otg, START, lambda k: GOAL, cycles_ref)
     assert otg.duration == pytest.approx(duration_ref, abs=DURATION_ATOL)
     np.testing.assert_allclose(x[1:], ref, rtol=0, atol=RUCKIG_ATOL)
 
 
 def test_fixed_target_follows_the_offline_point_to_point_motion():
-    otg = OnlineGenerator(3, LIM, DT)
+    otg = OnlineGenerator(3, LIM, period=DT)
     x, _ = run(otg, START, lambda k: GOAL, 1500)
     off = point_to_point(START.position, GOAL.position, limits=LIM, v0=START.velocity, a0=START.acceleration,
                          v1=GOAL.velocity, a1=GOAL.acceleration)
@@ -169,7 +169,7 @@ def test_brake_first_start_state_comes_inside_the_limits_and_matches_ruckigs_dur
     start = MotionState([0.0, 0.0, 0.0], velocity=[2.6, -1.0, 3.5], acceleration=[3.0, -4.0, 0.0])
     goal = MotionState([1.5, -0.5, 1.0])
     cycles_ref, duration_ref, _ = _ruckig_fixed(ruckig, start, goal)
-    otg = OnlineGenerator(3, LIM, DT)
+    otg = OnlineGenerator(3, LIM, period=DT)
     x, steps = run(otg, start, lambda k: goal, cycles_ref)
     assert otg.duration == pytest.approx(duration_ref, abs=DURATION_ATOL)
     assert steps[-1].reached and not steps[-2].reached
@@ -183,7 +183,7 @@ def test_brake_first_start_state_comes_inside_the_limits_and_matches_ruckigs_dur
 
 # -- when it plans ----------------------------------------------------------------------------
 def test_replans_on_a_state_off_the_prediction_not_within_the_tolerance():
-    otg = OnlineGenerator(3, LIM, DT, tolerance=1e-6)
+    otg = OnlineGenerator(3, LIM, period=DT, tolerance=1e-6)
     step = otg.update(START, GOAL)
     nudged = MotionState(step.state.position + 5e-7, step.state.velocity, step.state.acceleration)
     assert not otg.update(nudged, GOAL).replanned
@@ -193,7 +193,7 @@ def test_replans_on_a_state_off_the_prediction_not_within_the_tolerance():
 
 
 def test_target_at_the_current_state_is_reached_at_once():
-    otg = OnlineGenerator(3, LIM, DT)
+    otg = OnlineGenerator(3, LIM, period=DT)
     step = otg.update(GOAL.position, GOAL.position)  # positions alone: at rest
     assert step.reached and otg.duration == 0.0
     np.testing.assert_array_equal(step.state.position, GOAL.position)
@@ -213,7 +213,7 @@ def test_a_motion_that_cannot_be_synchronised_runs_each_joint_on_its_own(monkeyp
 
     monkeypatch.setattr(online_module, "plan_state_to_state", refuse_sync)
     cycles_ref, _, ref = _ruckig_fixed(ruckig, START, GOAL, sync=False)
-    otg = OnlineGenerator(3, LIM, DT)
+    otg = OnlineGenerator(3, LIM, period=DT)
     x, steps = run(otg, START, lambda k: GOAL, cycles_ref)
     assert otg.fallbacks == 1 and not otg.synchronized and steps[-1].reached
     np.testing.assert_allclose(x[1:], ref, rtol=0, atol=RUCKIG_ATOL)
@@ -233,7 +233,7 @@ def test_a_motion_that_cannot_be_synchronised_runs_each_joint_on_its_own(monkeyp
     ({"dof": 2}, "limits are for 3 joints"),
     ({"period": 0.0}, "`period` must be finite and > 0"),
     ({"tolerance": -1.0}, "`tolerance` must be finite and > 0"),
-    ({"synchronization": "phase"}, "unknown `synchronization`"),
+    ({"sync": "phase"}, "unknown `sync`"),
 ])
 def test_bad_construction_is_refused(kwargs, fragment):
     args = {"dof": 3, "limits": LIM, "period": DT, **kwargs}
@@ -251,14 +251,14 @@ def test_bad_construction_is_refused(kwargs, fragment):
 ])
 def test_bad_states_are_refused(current, target, exc, fragment):
     with pytest.raises(exc, match=fragment):
-        OnlineGenerator(3, LIM, DT).update(current, target)
+        OnlineGenerator(3, LIM, period=DT).update(current, target)
 
 
 def test_target_outside_the_position_range_names_the_joint():
     lim = JointLimits(position_min=[-1.0, -1.0, -1.0], position_max=[1.0, 1.0, 1.0], velocity=V, acceleration=A,
                       jerk=J)
     with pytest.raises(LimitViolation, match=r"`target.position` of joint 1 = 1.2 lies outside its range"):
-        OnlineGenerator(3, lim, DT).update(START, GOAL)
+        OnlineGenerator(3, lim, period=DT).update(START, GOAL)
 
 
 @pytest.mark.parametrize("kwargs, fragment", [

@@ -18,6 +18,7 @@ from scipy.optimize import linprog
 
 from motionstack import JointLimits, LimitViolation
 from motionstack.joint import point_to_point
+from motionstack.limits import Binding
 from motionstack.timing.position_excursion import excursion
 from motionstack.timing.position_limited import brake_reach
 from motionstack.timing.state_profiles import MAX_PROFILES, WORK_SIZE
@@ -127,7 +128,7 @@ def test_single_joint_stays_in_range(rest):
         m = point_to_point([p0], [pf], limits=lim, v0=[v0], a0=[a0], v1=[vf], a1=[af])
         _check_motion(m, [p0], [pf], [v0], [a0], [vf], [af], [p0 - 5.0], [p_max])
         assert m.duration > t_free  # the time-optimal profile was out of range: staying in costs time
-        assert m.binding == "position" and m.binding_joint == 0
+        assert m.binding == Binding("position", 1)  # the joint (from 1) whose range set the duration
         assert m.min_durations[0] == pytest.approx(m.duration, rel=1e-12)
 
 

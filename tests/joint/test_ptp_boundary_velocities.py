@@ -14,6 +14,7 @@ import ruckig
 
 from motionstack import JointLimits
 from motionstack.joint import point_to_point, point_to_point_durations
+from motionstack.limits import Binding
 from motionstack.timing.double_s import double_s
 from motionstack.timing.trapezoidal import trapezoid_time_optimal
 
@@ -88,7 +89,7 @@ def test_random_short_moves_with_boundary_velocities(law):
     assert not refused, f"{len(refused)} feasible moves refused, first: {refused[0]}"
     if ratios:
         r = np.array([x for x, _ in ratios])
-        synced = np.array([b == "synchronization" for _, b in ratios])
+        synced = np.array([b == Binding("synchronization", None) for _, b in ratios])
         assert np.all(r >= 1.0 - 1e-9), f"faster than Ruckig (impossible for a time-optimal peer): {r.min()}"
         assert np.median(r) == pytest.approx(1.0, abs=1e-9)
         # Timed by the slowest joint's own minimum: exactly Ruckig's duration.

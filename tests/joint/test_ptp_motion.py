@@ -10,6 +10,7 @@ from hypothesis import strategies as st
 
 from motionstack import InvalidInput, JointLimits, LimitViolation, Trajectory
 from motionstack.joint import LAW_NAMES, point_to_point, point_to_point_durations
+from motionstack.limits import Binding
 
 LIMIT_RTOL = 1e-9
 END_ATOL = 1e-9
@@ -52,7 +53,7 @@ def test_every_law_with_limits(law):
 @pytest.mark.parametrize("law", LAW_NAMES)
 def test_every_law_over_a_duration(law):
     traj = point_to_point([0.0, 1.0], [1.0, -1.0], duration=2.0, law=law)
-    assert traj.duration == 2.0 and traj.binding == "duration"
+    assert traj.duration == 2.0 and traj.binding is None  # a given duration: no limit set it
     s = traj.sample([0.0, 2.0])
     np.testing.assert_allclose(s.q, [[0.0, 1.0], [1.0, -1.0]], atol=1e-12)
     np.testing.assert_allclose(s.qd, 0.0, atol=1e-12)
@@ -71,20 +72,20 @@ def test_all_joints_start_and_stop_together_phase_sync():
     q0 = np.zeros(3)
     q1 = np.array([1.0, -2.0, 0.5])
     traj = point_to_point(q0, q1, limits=LIM7.broadcast(7).__class__(velocity=2.0, acceleration=5.0, jerk=50.0), law="double_s")
-    assert traj.synchronization == "phase"
+    assert traj.sync == "phase"
     s = dense(traj)
     # a straight line in joint space: q(t) − q0 is parallel to q1 − q0 at every sample
     d = s.q - q0
     cross = d[:, :, None] * (q1 - q0)[None, None, :] - d[:, None, :] * (q1 - q0)[None, :, None]
     assert np.max(np.abs(cross)) < 1e-12
-    assert traj.binding_joint == 1
+    assert traj.binding == Binding("velocity", 2, 1.0)  # joint 2 (from 1) moves furthest
 
 
 def test_time_sync_when_phase_sync_would_cost_time():
     # joint 0 is velocity-bound, joint 1 jerk-bound: one shape cannot serve both at no cost
     lim = JointLimits(velocity=[1.0, 10.0], acceleration=[10.0, 10.0], jerk=[1000.0, 1.0])
     traj = point_to_point([0.0, 0.0], [3.0, 0.3], limits=lim, law="double_s")
-    assert traj.synchronization == "time"
+    assert traj.sync == "time"
     s = dense(traj)
     within(s, lim)
     np.testing.assert_allclose(s.q[-1], [3.0, 0.3], atol=END_ATOL)
@@ -95,7 +96,7 @@ def test_time_sync_when_phase_sync_would_cost_time():
 
 def test_sync_time_forced():
     traj = point_to_point([0.0, 0.0], [1.0, 0.1], limits=LIM7.broadcast(7).__class__(velocity=2.0, acceleration=5.0, jerk=50.0), sync="time")
-    assert traj.synchronization == "time"
+    assert traj.sync == "time"
     within(dense(traj), JointLimits(velocity=2.0, acceleration=5.0, jerk=50.0))
 
 

@@ -9,6 +9,7 @@ import ruckig
 from motionstack import JointLimits
 from motionstack.errors import InvalidInput
 from motionstack.joint import PointToPoint, point_to_point
+from motionstack.limits import Binding
 
 V, A, J = np.array([2.0, 1.5, 3.0]), np.array([5.0, 4.0, 8.0]), np.array([50.0, 30.0, 90.0])
 LIM = JointLimits(velocity=V, acceleration=A, jerk=J)
@@ -34,7 +35,7 @@ def test_min_durations_match_ruckig(seed):
     np.testing.assert_allclose(ours.min_durations, ref.independent_min_durations, rtol=1e-7, atol=1e-9)
     assert ours.duration == pytest.approx(ref.duration, rel=1e-7)
     assert isinstance(ours, PointToPoint)
-    assert float(np.max(ours.min_durations)) == pytest.approx(ours.duration, rel=1e-9) or ours.binding == "synchronization"
+    assert float(np.max(ours.min_durations)) == pytest.approx(ours.duration, rel=1e-9) or ours.binding == Binding("synchronization", None)
 
 
 @pytest.mark.filterwarnings("ignore::motionstack.errors.LimitWarning")

@@ -58,10 +58,10 @@ def test_from_ppoly_one_joint_and_bad_input():
 def test_derivative_and_extrema_agree_with_scipy():
     pp = per_joint_breaks()
     ref = pp.to_ppoly()
-    d = pp.derivative(2)
+    d = pp.derivative(order=2)
     t = np.linspace(0.0, pp.duration, 3001)
     np.testing.assert_allclose(d.sample(t).q, ref(t, 2), atol=1e-12)
-    np.testing.assert_allclose(pp.derivative(0).sample(t).q, pp.sample(t).q)
+    np.testing.assert_allclose(pp.derivative(order=0).sample(t).q, pp.sample(t).q)
     for order in range(3):
         e = pp.extrema(order)
         # scipy: extrema of a piecewise polynomial among its break values and derivative roots
@@ -74,6 +74,6 @@ def test_derivative_and_extrema_agree_with_scipy():
             assert e.high[j] == pytest.approx(np.nanmax(vals), abs=1e-10)
     assert pp.peak["velocity"] == pytest.approx(np.maximum(-pp.extrema(1).low, pp.extrema(1).high))
     with pytest.raises(InvalidInput, match="order"):
-        pp.derivative(-1)
+        pp.derivative(order=-1)
     with pytest.raises(InvalidInput, match="order"):
         pp.extrema(1.5)

@@ -8,6 +8,7 @@ import pytest
 
 from motionstack import InvalidInput, JointLimits, LimitWarning
 from motionstack.joint import point_to_point
+from motionstack.limits import Binding
 from motionstack.timing.scaling import minimum_duration
 
 DEG = math.pi / 180
@@ -30,7 +31,7 @@ def test_kinematic_scaling_table(law):
     assert r.by_limit["velocity"][0] == pytest.approx(t_v, abs=T_ATOL)
     assert r.by_limit["acceleration"][0] == pytest.approx(t_a, abs=T_ATOL)
     assert r.duration == pytest.approx(t, abs=T_ATOL)
-    assert r.binding == "velocity"
+    assert r.binding == Binding("velocity", 1, 1.0)
     # the same through point_to_point in radians: the binding limit is touched exactly
     lim = JointLimits(velocity=[30 * DEG], acceleration=[80 * DEG])
     traj = point_to_point([10 * DEG], [50 * DEG], limits=lim, law=law)
@@ -41,13 +42,13 @@ def test_kinematic_scaling_table(law):
 
 def test_acceleration_binds_for_short_moves():
     r = minimum_duration("cubic", 0.1, velocity=10.0, acceleration=1.0)
-    assert r.binding == "acceleration"
+    assert r.binding == Binding("acceleration", 1, 1.0)
     assert r.duration == pytest.approx(math.sqrt(6 * 0.1 / 1.0), rel=1e-12)
 
 
 def test_jerk_binds_and_law_with_steps_warns():
     r = minimum_duration("quintic", 1.0, velocity=100.0, acceleration=100.0, jerk=1.0)
-    assert r.binding == "jerk"
+    assert r.binding == Binding("jerk", 1, 1.0)
     assert r.duration == pytest.approx(60.0 ** (1 / 3), rel=1e-12)
     with pytest.warns(LimitWarning, match="steps the acceleration"):
         minimum_duration("cubic", 1.0, velocity=1.0, acceleration=1.0, jerk=1.0)
@@ -55,13 +56,17 @@ def test_jerk_binds_and_law_with_steps_warns():
 
 def test_multi_joint_picks_slowest_joint():
     r = minimum_duration("quintic", [1.0, -3.0], velocity=[1.0, 2.0], acceleration=[10.0, 10.0])
-    assert r.joint == 1
+    assert r.binding == Binding("velocity", 2, 1.0)  # joints numbered from 1
     assert r.duration == pytest.approx(3.0 * 15 / 8 / 2.0, rel=1e-12)
 
 
 def test_zero_motion_has_zero_duration():
     r = minimum_duration("cubic", [0.0, 0.0], velocity=1.0, acceleration=1.0)
-    assert r.duration == 0.0 and r.binding == "none"
+    assert r.duration == 0.0 and r.binding is None
+    with pytest.raises(TypeError):
+        r.by_limit["velocity"] = r.by_limit["velocity"]  # a frozen result holds a read-only mapping
+    with pytest.raises(ValueError):
+        r.by_limit["velocity"][0] = 1.0
 
 
 def test_bad_limit_named():

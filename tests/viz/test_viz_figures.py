@@ -182,7 +182,7 @@ def test_cartesian_figure_equal_aspect_markers_and_tcp_against_limit(tmp_path):
 
 
 def test_interpolation_figure_knots_and_limits(tmp_path):
-    traj = interpolate([[0.0, 0.0], [0.5, 0.05], [1.0, 0.1]], "spline", times=[0.0, 1.0, 2.5])
+    traj = interpolate([[0.0, 0.0], [0.5, 0.05], [1.0, 0.1]], method="spline", times=[0.0, 1.0, 2.5])
     fig = interpolation_figure(traj, limits=LIMITS, joint_types=REVOLUTE_PRISMATIC)
     assert [ax.get_ylabel() for ax in fig.axes] == [
         "position [deg; q2: mm]", "velocity [deg/s; q2: mm/s]", "acceleration [deg/s²; q2: mm/s²]"]

@@ -143,7 +143,7 @@ def _velocity_options(method: str, bc: str, v: list[str] | None, n: int, dof: in
         if bad:
             raise InvalidInput(f"`--v` for method {method!r} needs two values per joint (start,end), got {bad[0]}")
         ends = np.stack(rows, axis=1) * f
-        return {"v_start": ends[0], "v_end": ends[1]}
+        return {"v0": ends[0], "v1": ends[1]}
     raise InvalidInput(f"`--v` does not apply to method {method!r}; it sets knot velocities (cubic) or end velocities (spline, 353, 434)")
 
 
@@ -259,9 +259,9 @@ def interpolate_command(
             if limits is None:
                 raise InvalidInput("`--min-time` needs `--vmax` and `--amax`")
             result = min_time_spline(points * f, limits, times=times, **options)
-            traj = result.trajectory
+            traj = result.trajectory  # its knots and exact peaks (the result samples as it)
         else:
-            traj = interpolate(points * f, method, limits=limits, times=times, **options)
+            traj = interpolate(points * f, method=method, limits=limits, times=times, **options)
     messages = [str(w.message) for w in caught if issubclass(w.category, UserWarning)]
     for m in messages:
         typer.echo(f"motionstack: warning: {m}", err=True)

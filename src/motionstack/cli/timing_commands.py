@@ -19,6 +19,7 @@ from rich.console import Console
 from rich.table import Table
 
 from ..errors import InvalidInput, LimitWarning
+from ..timing.sync_modes import POINT_TO_POINT_SYNC, PointToPointSync
 from .app import commands as new_commands
 from .motion_outputs import (
     AnimateFramesOpt,
@@ -76,7 +77,7 @@ def _limits(dof: int, vmax: np.ndarray | None, amax: np.ndarray | None, jmax: np
 
 def _run(law: str, q0: np.ndarray, q1: np.ndarray, v0: np.ndarray | None, v1: np.ndarray | None,
          a0: np.ndarray | None, a1: np.ndarray | None, duration: float | None, lim: JointLimits | None,
-         factor: float | np.ndarray, sync: str = "phase") -> PointToPoint:
+         factor: float | np.ndarray, sync: PointToPointSync = "phase") -> PointToPoint:
     from ..joint.point_to_point import point_to_point
 
     def scaled(x: np.ndarray | None) -> np.ndarray | None:
@@ -120,6 +121,15 @@ def _peak_units(units: list[str]) -> dict[str, list[str]]:
     return {n: [u + _SUFFIX[n] for u in units] for n in _ORDERS}
 
 
+def _binding(traj: PointToPoint, duration: float | None) -> tuple[str, int | None]:
+    """What set the duration, in the user's words: the limit's quantity and its joint (from 1,
+    ``None`` for no single joint) — or ``"duration"`` (given by --duration) or ``"none"`` (no motion)."""
+    b = traj.binding
+    if b is None:
+        return ("duration" if duration is not None else "none"), None
+    return b.quantity, b.joint
+
+
 @commands.command()
 def profile(
     law: Annotated[str, typer.Argument(help="cubic | quintic | septic | harmonic | cycloidal | trapezoidal | double_s")],
@@ -160,15 +170,16 @@ def profile(
             write_table(outputs.path("--out"), sample_every(traj), deg=deg)
         if plot is not None:
             _plot(traj, outputs.path("--plot"), [u], f"{law}: {q0:g} → {q1:g} {u} in {traj.duration:.3g} s")
+    binding, _ = _binding(traj, duration)
     if as_json:
-        typer.echo(dumps({"law": law, "duration": traj.duration, "binding": traj.binding, "peak": peak,
+        typer.echo(dumps({"law": law, "duration": traj.duration, "binding": binding, "peak": peak,
                           "units": {"duration": "s", "peak": {n: u + _SUFFIX[n] for n in _ORDERS}}}))
         return
     table = Table(title=f"{law} profile {q0:g} → {q1:g} {u}")
     table.add_column("quantity")
     table.add_column("value", justify="right")
     table.add_row("duration (s)", f"{traj.duration:.6g}")
-    table.add_row("binding", traj.binding)
+    table.add_row("binding", binding)
     for n in _ORDERS:
         table.add_row(f"peak {n} ({u}{_SUFFIX[n]})", f"{peak[n]:.6g}")
     Console().print(table)
@@ -208,7 +219,7 @@ def ptp(
     amax: Annotated[str | None, typer.Option("--amax", help="acceleration limit(s)")] = None,
     jmax: Annotated[str | None, typer.Option("--jmax", help="jerk limit(s)")] = None,
     duration: Annotated[float | None, typer.Option("--duration", help="duration, s")] = None,
-    sync: Annotated[str, typer.Option("--sync", help="phase | time")] = "phase",
+    sync: Annotated[str, typer.Option("--sync", help=" | ".join(POINT_TO_POINT_SYNC))] = "phase",
     robot: RobotOpt = None,
     urdf: UrdfOpt = None,
     tip: TipOpt = None,
@@ -231,6 +242,9 @@ def ptp(
     """
     if animate is not None and robot is None and urdf is None:
         raise InvalidInput("`--animate` draws the robot: give `--robot NAME` or `--urdf FILE`")
+    from ..validation import check_choice
+
+    check_choice("--sync", sync, POINT_TO_POINT_SYNC)
     outputs = motion_outputs(out=out, plot=plot, report=report, animate=animate, animate_frames=animate_frames,
                              inputs=[urdf, limits])
     start = _floats("--q0", q0)
@@ -247,11 +261,11 @@ def ptp(
     traj = _run(law, start, goal, None, None, None, None, duration, lim, factor, sync)
     peaks = {n: (traj.peak[n] * shown).tolist() for n in _ORDERS}
     names = list(arm.joint_names) if arm is not None else [f"joint{j + 1}" for j in range(dof)]
-    binding_joint = traj.binding_joint + 1 if traj.binding_joint >= 0 else None
+    binding, binding_joint = _binding(traj, duration)
     used = traj.limits
     ratio = {n: _ratio(traj.peak[n], None if used is None else getattr(used, n)) for n in _ORDERS}
     who = f"{arm.name}: " if arm is not None else ""
-    title = f"{who}{law} point-to-point in {traj.duration:.3g} s, {traj.synchronization} synchronised"
+    title = f"{who}{law} point-to-point in {traj.duration:.3g} s, {traj.sync} synchronised"
     smp = sample_every(traj) if (out or report or animate) else None
     with outputs:
         if out is not None:
@@ -263,13 +277,13 @@ def ptp(
             worst = {n: max((r for r in ratio[n] if r is not None), default=None) for n in _ORDERS}
             write_motion_report(outputs.path("--report"), smp, title=title, robot=arm, limits=used, joint_types=types,
                                 units=units, joint_labels=names, peaks=worst, max_frames=animate_frames,
-                                summary={"binding": traj.binding + (f" of joint {binding_joint}" if binding_joint else "")})
+                                summary={"binding": binding + (f" of joint {binding_joint}" if binding_joint else "")})
         if animate is not None:
             write_animation(outputs.path("--animate"), smp, arm, title=title, max_frames=animate_frames)
     if as_json:
         typer.echo(dumps({
             "law": law, "robot": None if arm is None else arm.name, "duration": traj.duration,
-            "binding": traj.binding, "binding_joint": binding_joint, "synchronization": traj.synchronization,
+            "binding": binding, "binding_joint": binding_joint, "sync": traj.sync,
             "peak": peaks, "peak_ratio": ratio,
             "joints": [{"joint": j + 1, "name": names[j], "unit": units[j], "q0": float(start[j]), "q1": float(goal[j])}
                        for j in range(dof)],
@@ -278,9 +292,9 @@ def ptp(
                       "joints": "q0/q1 in each joint's unit"},
         }))
         return
-    table = Table(title=f"{law}: {traj.duration:.6g} s, bound by {traj.binding}"
+    table = Table(title=f"{law}: {traj.duration:.6g} s, bound by {binding}"
                   + (f" of joint {binding_joint}" if binding_joint is not None else "")
-                  + f", {traj.synchronization} synchronised")
+                  + f", {traj.sync} synchronised")
     for col in ("joint", "unit", "q0", "q1", "peak vel (/s)", "peak acc (/s²)", "peak jerk (/s³)"):
         table.add_column(col, justify="right")
     for j in range(dof):

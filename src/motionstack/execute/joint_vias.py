@@ -45,8 +45,8 @@ def plan_joint_vias(robot: Robot, q0: FloatArray, move: ins.Move, lim: JointLimi
     elif move.duration is not None:
         seg_t = fastest * move.duration / fastest.sum()  # split in proportion to each segment's own minimum
     else:
-        traj = interpolate(pts, "spline", limits=lim)
+        traj = interpolate(pts, method="spline", limits=lim)
         return Segment(0.0, traj, pts[0], pts[-1], src, "joint", move.fly, target_label(move.target))
     times = np.concatenate([[0.0], np.cumsum(seg_t)])
-    traj = interpolate(pts, "spline", limits=lim, times=times)
+    traj = interpolate(pts, method="spline", limits=lim, times=times)
     return Segment(0.0, traj, pts[0], pts[-1], src, "joint", move.fly, target_label(move.target))

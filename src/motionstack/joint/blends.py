@@ -96,7 +96,7 @@ def _via_clear(w: FloatArray, delta: FloatArray, tol: float) -> FloatArray:
     return np.all(d_rows <= lim, axis=0) & np.all(e_rows <= lim, axis=0)
 
 
-def minimum_blend_acceleration(t: FloatArray, q: FloatArray, delta: FloatArray | None = None) -> FloatArray:
+def minimum_blend_acceleration(t: FloatArray, q: FloatArray, *, delta: FloatArray | None = None) -> FloatArray:
     """Smallest acceleration per joint (rad/s²) for which every blend fits, shape (dof,).
 
     Found by bisection on the feasibility of :func:`lspb_widths` (monotone in the
@@ -129,7 +129,7 @@ def default_blend_acceleration(knots: Knots, *, exact_via: bool = False) -> Floa
     t, q, delta = knots.t, knots.q, None
     if exact_via and q.shape[0] > 2:
         t, q, delta = exact_via_knots(t, q)
-    need = minimum_blend_acceleration(t, q, delta)
+    need = minimum_blend_acceleration(t, q, delta=delta)
     return np.where(need > 0.0, DEFAULT_ACCEL_FACTOR * need, 1.0)
 
 
@@ -197,7 +197,7 @@ def lspb(knots: Knots, accel: FloatArray, *, exact_via: bool = False) -> tuple[P
     clear = ok if delta is None else ok & _via_clear(w, delta, tol)
     if not clear.all():
         j = int(np.flatnonzero(~clear)[0])
-        need = minimum_blend_acceleration(t, q[:, j : j + 1], delta)[0]
+        need = minimum_blend_acceleration(t, q[:, j : j + 1], delta=delta)[0]
         where = ""
         if not ok[j]:
             bad = ~np.isfinite(w[:, j])

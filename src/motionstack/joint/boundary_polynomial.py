@@ -16,7 +16,7 @@ from typing import NamedTuple
 import numpy as np
 
 from ..errors import LimitViolation
-from ..limits import JointLimits
+from ..limits import Binding, JointLimits
 from ..timing.axis_motion import MotionSpec, SynchronizedMotion, check_given_duration
 from ..timing.extrema import extrema
 from ..timing.piecewise import PiecewisePolynomial
@@ -37,17 +37,14 @@ class PolynomialTiming(NamedTuple):
     ----------
     duration : float
         All joints together, s.
-    binding : str
-        The limit that binds at ``duration``.
-    binding_joint : int
-        Its joint, 0-based.
+    binding : Binding
+        The limit that binds at ``duration`` (joint numbered from 1).
     min_durations : ndarray, shape (dof,)
         Each joint alone, s.
     """
 
     duration: float
-    binding: str
-    binding_joint: int
+    binding: Binding
     min_durations: FloatArray
 
 
@@ -104,7 +101,7 @@ def polynomial_min_durations(spec: MotionSpec, limits: JointLimits) -> Polynomia
     r_all = _ratios(spec, limits, hi[dof:])[0]  # (3, dof)
     k, j = np.unravel_index(int(np.argmax(r_all)), r_all.shape)
     still = (spec.h == 0.0) & (spec.v0 == 0.0) & (spec.v1 == 0.0) & (spec.a0 == 0.0) & (spec.a1 == 0.0)
-    return PolynomialTiming(float(hi[dof]), _QUANTITIES[k], int(j), np.where(still, 0.0, hi[:dof]))
+    return PolynomialTiming(float(hi[dof]), Binding(_QUANTITIES[k], int(j) + 1), np.where(still, 0.0, hi[:dof]))
 
 
 def boundary_polynomial(spec: MotionSpec) -> SynchronizedMotion:
@@ -128,14 +125,14 @@ def boundary_polynomial(spec: MotionSpec) -> SynchronizedMotion:
     InvalidInput
         The coefficients overflow (a huge displacement over a tiny duration).
     """
-    big_t, binding, joint = spec.duration, "duration", -1
+    big_t, binding = spec.duration, None
     min_durations = np.zeros(spec.dof)
     if spec.limits is not None:
         spec.limits.require("velocity", "acceleration")
         timing = polynomial_min_durations(spec, spec.limits)
         min_durations = timing.min_durations
         if big_t is None:
-            big_t, binding, joint = timing.duration, timing.binding, timing.binding_joint
+            big_t, binding = timing.duration, timing.binding
         else:
             check_given_duration(big_t, timing.duration)
     with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
@@ -143,5 +140,5 @@ def boundary_polynomial(spec: MotionSpec) -> SynchronizedMotion:
     check_finite_result("polynomial coefficients", c,
                         cause="`q1 − q0` (or a boundary state) is too large for `duration`")
     traj = PiecewisePolynomial(np.array([0.0, big_t]), c[:, None, :])
-    return SynchronizedMotion(traj, law=spec.law, binding=binding, binding_joint=joint, synchronization="time",
+    return SynchronizedMotion(traj, law=spec.law, binding=binding, sync="time",
                               min_durations=min_durations, limits=spec.limits)

@@ -88,7 +88,7 @@ def as_knot_velocities(value: ArrayLike, n: int, dof: int) -> FloatArray:
     return np.array(v, dtype=np.float64)
 
 
-def piecewise_cubic(knots: Knots, velocities: FloatArray | None = None) -> tuple[PiecewisePolynomial, FloatArray]:
+def piecewise_cubic(knots: Knots, *, velocities: FloatArray | None = None) -> tuple[PiecewisePolynomial, FloatArray]:
     """The piecewise cubic through ``knots`` and its knot velocities (rad/s).
 
     ``velocities`` (n, dof) are used as given; ``None`` applies :func:`heuristic_velocities`.

@@ -48,18 +48,18 @@ METHODS: tuple[str, ...] = get_args(Method)
 METHOD_OPTIONS: dict[str, tuple[str, ...]] = {
     "polynomial": (),
     "cubic": ("velocities",),
-    "spline": ("bc", "v_start", "v_end"),
+    "spline": ("bc", "v0", "v1"),
     "lspb": ("acceleration", "exact_via"),
     "tvp": ("accel_time", "acceleration"),
-    "353": ("v_start", "v_end", "a_start", "a_end"),
-    "434": ("v_start", "v_end", "a_start", "a_end"),
+    "353": ("v0", "v1", "a0", "a1"),
+    "434": ("v0", "v1", "a0", "a1"),
 }
 
 
 def interpolate(
     points: ArrayLike,
-    method: Method = "spline",
     *,
+    method: Method = "spline",
     times: ArrayLike | None = None,
     limits: JointLimits | None = None,
     **options: Any,
@@ -67,7 +67,7 @@ def interpolate(
     """A joint trajectory through (or near) the points ``q_k`` at the times ``t_k``.
 
     The argument order is the one of :func:`~motionstack.joint.min_time_spline`: the
-    points first, the knot times as the keyword ``times``.
+    points first, then keyword options (``method``, the knot times ``times``, ``limits``).
 
     Parameters
     ----------
@@ -90,14 +90,14 @@ def interpolate(
         * ``cubic``: ``velocities`` (n, dof) rad/s — knot velocities; default the sign
           rule of [Rocco, p. 69].
         * ``spline``: ``bc`` ∈ {"clamped", "natural", "periodic"} (default clamped);
-          ``v_start``, ``v_end`` (dof,) rad/s for clamped ends (default 0).
+          ``v0``, ``v1`` (dof,) rad/s for clamped ends (default 0).
         * ``lspb``: ``acceleration`` (dof,) rad/s² — blend acceleration per joint
           (default ``limits.acceleration``, else twice the smallest that fits);
           ``exact_via`` (bool) — pass through the via points ([Niku, Fig. 5.9]).
         * ``tvp``: ``accel_time`` s — common ramp time (times given only);
           ``acceleration`` (dof,) rad/s² — bound that sets the ramp time (default
           ``limits.acceleration``).
-        * ``353``, ``434``: ``v_start``, ``v_end`` rad/s, ``a_start``, ``a_end`` rad/s²
+        * ``353``, ``434``: ``v0``, ``v1`` rad/s, ``a0``, ``a1`` rad/s²
           (default 0); exactly 4 knots.
 
     Returns
@@ -133,7 +133,7 @@ def interpolate(
     The worked example of [Rocco, pp. 65–79], in degrees:
 
     >>> import numpy as np
-    >>> traj = interpolate(np.radians([10, 20, 0, 30, 40]), "spline", times=[0, 2, 4, 8, 10])
+    >>> traj = interpolate(np.radians([10, 20, 0, 30, 40]), method="spline", times=[0, 2, 4, 8, 10])
     >>> traj.duration, traj.sample(np.linspace(0, 10, 11)).q.shape
     (10.0, (11, 1))
     >>> np.round(np.degrees(traj.knot_velocities.ravel()), 4)
@@ -144,7 +144,7 @@ def interpolate(
     if not isinstance(method, str) and method is not None:
         raise InvalidInput(
             "`method` must be one of: " + ", ".join(METHODS) + f", got {type(method).__name__} — hint: the "
-            "signature is interpolate(points, method, times=...); the knot times are the keyword `times`"
+            "signature is interpolate(points, *, method=..., times=...); the knot times are the keyword `times`"
         )
     method = check_choice("method", method, METHODS)
     allowed = METHOD_OPTIONS[method]
@@ -188,14 +188,14 @@ def _resolve_options(method: str, options: dict[str, Any], n: int, dof: int) -> 
     elif method == "spline":
         bc = check_choice("bc", options.get("bc", "clamped"), SPLINE_ENDS)
         if bc != "clamped":
-            given = [k for k in ("v_start", "v_end") if options.get(k) is not None]
+            given = [k for k in ("v0", "v1") if options.get(k) is not None]
             if given:
                 raise InvalidInput(
                     f"spline: {', '.join(f'`{g}`' for g in given)} only apply to bc='clamped', "
                     f"not bc={bc!r} — hint: drop them, or use bc='clamped'"
                 )
         spec["bc"] = bc
-        for key in ("v_start", "v_end"):
+        for key in ("v0", "v1"):
             value = options.get(key)
             spec[key] = as_knot_vector(key, 0.0 if value is None else value, dof)
     elif method == "lspb":
@@ -218,7 +218,7 @@ def _resolve_options(method: str, options: dict[str, Any], n: int, dof: int) -> 
                 f"method {method!r} needs exactly 4 knots (start, lift-off, set-down, goal), "
                 f"got {n} — hint: use method 'spline' for any number of knots"
             )
-        for key in ("v_start", "v_end", "a_start", "a_end"):
+        for key in ("v0", "v1", "a0", "a1"):
             value = options.get(key)
             spec[key] = as_knot_vector(key, 0.0 if value is None else value, dof)
     return spec
@@ -247,13 +247,13 @@ def _check_meetable(method: str, spec: dict[str, Any], lim: JointLimits) -> None
     if method == "cubic" and spec["velocities"] is not None:
         checks.append(("velocities", spec["velocities"], lim.velocity, "velocity"))
     if method == "spline" and spec["bc"] == "clamped":
-        checks += [("v_start", spec["v_start"], lim.velocity, "velocity"), ("v_end", spec["v_end"], lim.velocity, "velocity")]
+        checks += [("v0", spec["v0"], lim.velocity, "velocity"), ("v1", spec["v1"], lim.velocity, "velocity")]
     if method in THREE_SEGMENT_DEGREES:
         checks += [
-            ("v_start", spec["v_start"], lim.velocity, "velocity"),
-            ("v_end", spec["v_end"], lim.velocity, "velocity"),
-            ("a_start", spec["a_start"], lim.acceleration, "acceleration"),
-            ("a_end", spec["a_end"], lim.acceleration, "acceleration"),
+            ("v0", spec["v0"], lim.velocity, "velocity"),
+            ("v1", spec["v1"], lim.velocity, "velocity"),
+            ("a0", spec["a0"], lim.acceleration, "acceleration"),
+            ("a1", spec["a1"], lim.acceleration, "acceleration"),
         ]
     if method in ("lspb", "tvp") and spec["acceleration"] is not None:
         checks.append(("acceleration", spec["acceleration"], lim.acceleration, "acceleration"))
@@ -280,14 +280,14 @@ def _build(method: str, knots: Knots, spec: dict[str, Any], lim: JointLimits | N
         pp, cond = vandermonde_polynomial(knots)
         return InterpolatedTrajectory(method, pp, knots, condition_number=cond)
     if method == "cubic":
-        pp, v = piecewise_cubic(knots, spec["velocities"])
+        pp, v = piecewise_cubic(knots, velocities=spec["velocities"])
         rule = "given" if spec["velocities"] is not None else "sign rule ([Rocco, p. 69])"
         return InterpolatedTrajectory(method, pp, knots, parameters={"velocities": v, "velocity_rule": rule})
     if method == "spline":
-        pp, _ = cubic_spline(knots, spec["bc"], spec["v_start"], spec["v_end"])
+        pp, _ = cubic_spline(knots, bc=spec["bc"], v0=spec["v0"], v1=spec["v1"])
         params = {"bc": spec["bc"]}
         if spec["bc"] == "clamped":
-            params.update(v_start=spec["v_start"], v_end=spec["v_end"])
+            params.update(v0=spec["v0"], v1=spec["v1"])
         return InterpolatedTrajectory(method, pp, knots, parameters=params)
     if method == "lspb":
         acc = spec["acceleration"]
@@ -307,9 +307,9 @@ def _build(method: str, knots: Knots, spec: dict[str, Any], lim: JointLimits | N
         return InterpolatedTrajectory(method, pp, knots, parameters=info)
     degrees = THREE_SEGMENT_DEGREES[method]
     pp = three_segment(
-        knots, degrees, v_start=spec["v_start"], v_end=spec["v_end"], a_start=spec["a_start"], a_end=spec["a_end"]
+        knots, degrees, v0=spec["v0"], v1=spec["v1"], a0=spec["a0"], a1=spec["a1"]
     )
-    return InterpolatedTrajectory(method, pp, knots, parameters={"degrees": degrees, **{k: spec[k] for k in ("v_start", "v_end", "a_start", "a_end")}})
+    return InterpolatedTrajectory(method, pp, knots, parameters={"degrees": degrees, **{k: spec[k] for k in ("v0", "v1", "a0", "a1")}})
 
 
 def _from_limits(method: str, q: FloatArray, spec: dict[str, Any], lim: JointLimits | None) -> InterpolatedTrajectory:

@@ -17,7 +17,6 @@ the jerk limit (brake-first, as in Ruckig).
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Literal
 
 import numpy as np
 from numba import njit
@@ -30,6 +29,7 @@ from ..timing.position_limited import keep_in_range
 from ..timing.state_motion import plan_state_to_state
 from ..timing.state_profiles import MAX_PROFILES, WORK_SIZE
 from ..timing.state_sync import axis_solution
+from ..timing.sync_modes import ONLINE_SYNC, OnlineSync
 from ..timing.time_optimal_profile import segments_to_coeffs
 from ..validation import (
     FloatArray,
@@ -41,8 +41,6 @@ from ..validation import (
 
 __all__ = ["MotionState", "OnlineGenerator", "OnlineStep"]
 
-SyncChoice = Literal["time", "none"]
-SYNC_CHOICES: tuple[str, ...] = ("time", "none")
 DEFAULT_TOLERANCE = 1e-9  # rad, rad/s, rad/s²: a state or target this close is "the same"
 _LIMIT_RTOL = 1e-12  # a target velocity/acceleration on its limit, to rounding
 
@@ -157,12 +155,12 @@ class OnlineGenerator:
         Velocity, acceleration and jerk limits (rad/s, rad/s², rad/s³); a position range,
         if given, must contain every target position (the motion toward it is not checked
         against the range, as in Ruckig).
-    period : float
+    period : float, keyword-only
         Control period, s (default 1 ms).
     tolerance : float
         How far (rad, rad/s, rad/s²) the current state may be from the predicted one, and
         the target from the planned one, before the generator plans again (default 1e-9).
-    synchronization : {"time", "none"}
+    sync : {"time", "none"}
         ``"time"`` (default): every joint reaches the target state at the same time;
         ``"none"``: each joint on its own time-optimal profile (Ruckig's
         ``Synchronization.No``), then continuing from its target state at constant
@@ -170,6 +168,8 @@ class OnlineGenerator:
 
     Attributes
     ----------
+    sync : {"time", "none"}
+        The synchronisation asked for (``synchronized`` tells whether the motion held is).
     replans : int
         Motions planned so far.
     fallbacks : int
@@ -182,11 +182,11 @@ class OnlineGenerator:
     InvalidInput
         A ``dof`` that is not a positive integer, limits without velocity, acceleration
         or jerk or for another number of joints, a non-positive period or tolerance, an
-        unknown ``synchronization``.
+        unknown ``sync``.
 
     Notes
     -----
-    Each plan (``synchronization="time"``) is the synchronised time-optimal motion of
+    Each plan (``sync="time"``) is the synchronised time-optimal motion of
     :func:`~motionstack.joint.point_to_point` with boundary states: every joint reaches
     the target state at the same time, which is the slowest joint's minimum. Once it is
     reached, the state continues from the target state at constant acceleration (jerk
@@ -209,8 +209,8 @@ class OnlineGenerator:
     (1105, [0.5, -0.2])
     """
 
-    def __init__(self, dof: int, limits: JointLimits, period: float = 1e-3, *,
-                 tolerance: float = DEFAULT_TOLERANCE, synchronization: SyncChoice = "time") -> None:
+    def __init__(self, dof: int, limits: JointLimits, *, period: float = 1e-3,
+                 tolerance: float = DEFAULT_TOLERANCE, sync: OnlineSync = "time") -> None:
         if isinstance(dof, bool) or not isinstance(dof, (int, np.integer)) or dof < 1:
             raise InvalidInput(f"`dof` must be a positive integer (joints), got {dof!r}")
         if not isinstance(limits, JointLimits):
@@ -220,7 +220,7 @@ class OnlineGenerator:
         self.limits = limits.broadcast(self.dof)
         self.period = as_positive_scalar("period", period)
         self.tolerance = as_positive_scalar("tolerance", tolerance)
-        self.synchronization = check_choice("synchronization", synchronization, SYNC_CHOICES)
+        self.sync = check_choice("sync", sync, ONLINE_SYNC)
         lim = self.limits
         self._lim = (lim.velocity_max, lim.velocity_min, lim.acceleration_max, lim.acceleration_min, lim.jerk)
         self._work = (np.empty(3), np.empty((MAX_PROFILES, 7)), np.empty((MAX_PROFILES, 7)), np.empty(MAX_PROFILES),
@@ -235,7 +235,7 @@ class OnlineGenerator:
         self._predicted: MotionState | None = None
         self._steps = 0
         self._duration = 0.0
-        self.synchronized = self.synchronization == "time"
+        self.synchronized = self.sync == "time"
         self._starts = self._q = self._v = self._a = self._j = self._d = np.empty((self.dof, 0))
         self._ends = np.zeros(self.dof)
 
@@ -339,7 +339,7 @@ class OnlineGenerator:
     def _replan(self, current: MotionState, target: MotionState) -> None:
         h = target.position - current.position
         v0, a0, v1, a1 = current.velocity, current.acceleration, target.velocity, target.acceleration
-        self.synchronized = self.synchronization == "time"
+        self.synchronized = self.sync == "time"
         if self.synchronized:
             try:
                 plan = plan_state_to_state(h, v0, a0, v1, a1, *self._lim, limits=self.limits)

@@ -18,12 +18,12 @@ from ..limits import JointLimits
 from ..timing.axis_motion import (
     LAW_NAMES,
     LawChoice,
-    SyncChoice,
     SynchronizedMotion,
     motion_spec,
     verify_motion,
 )
 from ..timing.multi_axis import synchronize
+from ..timing.sync_modes import PointToPointSync
 from .boundary_polynomial import boundary_polynomial
 from .state_to_state import state_to_state_motion
 from .waypoints import WaypointMotion, waypoint_motion
@@ -35,11 +35,14 @@ class PointToPoint(SynchronizedMotion):
     """A synchronised point-to-point joint trajectory and how it was timed.
 
     Behaves as a :class:`~motionstack.Trajectory` (``duration`` s, ``dof``, ``sample``)
-    and adds what a user asks next: which ``law`` was used, which limit ``binding`` (and
-    which ``binding_joint``, 0-based) set the duration, the ``synchronization``
-    (``"phase"`` when all joints share one normalised profile, ``"time"`` when they only
-    start and stop together), each joint's own ``min_durations`` (s), the exact ``peak``
-    velocity, acceleration and jerk per joint, and :meth:`extrema` (signed, with times).
+    and adds what a user asks next: which ``law`` was used, which limit set the duration
+    (``binding``, a :class:`~motionstack.limits.Binding`: quantity, joint from 1, fraction
+    1.0; ``None`` for a given duration or no motion), the ``sync`` (``"phase"`` when all
+    joints share one normalised profile, ``"time"`` when they only start and stop
+    together), each joint's own ``min_durations`` (s), the exact ``peak`` velocity,
+    acceleration and jerk per joint, :meth:`extrema` (signed, with times) and ``report``
+    (a :class:`~motionstack.limits.ConstraintReport` of the limits on the exact extrema,
+    computed on first use).
 
     Examples
     --------
@@ -48,6 +51,8 @@ class PointToPoint(SynchronizedMotion):
     >>> m = point_to_point([0.0, 0.0], [1.0, -0.5], limits=lim)
     >>> m.min_durations.round(4).tolist(), round(float(m.extrema(1).low[1]), 4)
     ([1.0, 0.7403], -1.0)
+    >>> m.report.peak_fractions()["velocity"].round(4).tolist()
+    [1.0, 0.5]
     """
 
     __slots__ = ()
@@ -55,9 +60,8 @@ class PointToPoint(SynchronizedMotion):
     @classmethod
     def of(cls, motion: SynchronizedMotion) -> PointToPoint:
         """The same motion as a :class:`PointToPoint`."""
-        return cls(motion.trajectory, law=motion.law, binding=motion.binding, binding_joint=motion.binding_joint,
-                   synchronization=motion.synchronization, min_durations=motion.min_durations,
-                   limits=motion.limits)
+        return cls(motion.trajectory, law=motion.law, binding=motion.binding, sync=motion.sync,
+                   min_durations=motion.min_durations, limits=motion.limits)
 
 
 def point_to_point(
@@ -71,7 +75,7 @@ def point_to_point(
     v1: ArrayLike | None = None,
     a0: ArrayLike | None = None,
     a1: ArrayLike | None = None,
-    sync: SyncChoice = "phase",
+    sync: PointToPointSync = "phase",
     accel_time: float | None = None,
     waypoints: ArrayLike | None = None,
     pass_velocities: ArrayLike | None = None,
@@ -148,8 +152,8 @@ def point_to_point(
     >>> from motionstack import JointLimits
     >>> lim = JointLimits(velocity=[2.0] * 2, acceleration=[5.0] * 2, jerk=[50.0] * 2)
     >>> traj = point_to_point([0.0, 0.0], [1.0, -0.5], limits=lim, law="double_s")
-    >>> round(traj.duration, 4), traj.binding, traj.synchronization
-    (1.0, 'velocity', 'phase')
+    >>> round(traj.duration, 4), traj.binding, traj.sync
+    (1.0, Binding(quantity='velocity', joint=1, fraction=1.0), 'phase')
     """
     spec = motion_spec(q0, q1, limits=limits, duration=duration, law=law, v0=v0, v1=v1, a0=a0, a1=a1,
                        sync=sync, accel_time=accel_time)

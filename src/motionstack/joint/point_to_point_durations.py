@@ -130,7 +130,7 @@ def point_to_point_durations(
         rows = h.T  # (dof, P)
         out = np.zeros(p)
         for k in range(dof):  # a loop over joints, never over problems
-            np.maximum(out, rest_to_rest_duration(rows[k], float(v[k]), float(a[k]), float(j[k])), out=out)
+            np.maximum(out, rest_to_rest_duration(rows[k], float(v[k]), float(a[k]), j=float(j[k])), out=out)
         return out
     h = np.where(np.abs(h) < TINY_MOTION, 0.0, h)
     v0a = np.zeros_like(h) if v0 is None else as_float_array("v0", v0, ndim=2)
@@ -143,8 +143,8 @@ def point_to_point_durations(
         i, k = (int(x) for x in bad[0])
         raise LimitViolation(f"problem {i + 1}: boundary velocity of joint {k + 1} exceeds its limit {float(v[k])!r}")
     roots = peak_roots(h, v0a, v1a, v, a, j)  # shared by both searches below
-    t_joint = solve_time_optimal(h, v0a, v1a, v, a, j, roots).duration
-    table = duration_table(h, v0a, v1a, v, a, j, peak_nodes(h, v0a, v1a, v, a, j, roots))
+    t_joint = solve_time_optimal(h, v0a, v1a, v, a, j, roots=roots).duration
+    table = duration_table(h, v0a, v1a, v, a, j, nodes=peak_nodes(h, v0a, v1a, v, a, j, roots=roots))
     still = (h == 0.0) & (v0a == 0.0) & (v1a == 0.0)
     return common_duration(t_joint, still, table)
 
@@ -152,7 +152,7 @@ def point_to_point_durations(
 def _state_to_state_durations(h: FloatArray, v0: ArrayLike | None, a0: ArrayLike | None, v1: ArrayLike | None,
                               a1: ArrayLike | None, limits: JointLimits) -> FloatArray:
     """Double-S durations from start states to target states (compiled kernel), signed bounds."""
-    v_max, v_min, a_max, a_min, j = signed_profile_limits(limits, "double_s")
+    v_max, v_min, a_max, a_min, j = signed_profile_limits(limits, law="double_s")
     h = np.where(np.abs(h) < TINY_MOTION, 0.0, h)
     states = []
     for name, arr in (("v0", v0), ("a0", a0), ("v1", v1), ("a1", a1)):

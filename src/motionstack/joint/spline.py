@@ -9,7 +9,7 @@ dominant system obtained from continuity of acceleration at the inner knots,
 then every segment is the cubic of :func:`~motionstack.joint.cubic.cubic_coefficients`.
 End conditions:
 
-* ``clamped`` — assigned end velocities ``v_start``, ``v_end`` (default 0; [Rocco, p. 76]);
+* ``clamped`` — assigned end velocities ``v0``, ``v1`` (default 0; [Rocco, p. 76]);
 * ``natural`` — zero end accelerations: ``2v_1 + v_2 = 3R_1``, ``v_{n−1} + 2v_n = 3R_{n−1}``;
 * ``periodic`` — first point equal to the last, velocity and acceleration continuous
   across the wrap: a cyclic tridiagonal system, solved with two banded solves and the
@@ -74,9 +74,10 @@ def check_periodic(q: FloatArray) -> FloatArray:
 def spline_velocities(
     t: FloatArray,
     q: FloatArray,
-    bc: str = "clamped",
-    v_start: FloatArray | None = None,
-    v_end: FloatArray | None = None,
+    *,
+    bc: SplineEnds = "clamped",
+    v0: FloatArray | None = None,
+    v1: FloatArray | None = None,
 ) -> FloatArray:
     """Knot velocities of the cubic spline, shape (n, dof), rad/s.
 
@@ -88,7 +89,7 @@ def spline_velocities(
         Knot positions, rad (for ``periodic`` the last row equals the first).
     bc : {"clamped", "natural", "periodic"}
         End conditions (see the module notes).
-    v_start, v_end : ndarray, shape (dof,), optional
+    v0, v1 : ndarray, shape (dof,), optional
         Assigned end velocities for ``clamped`` (default 0), rad/s.
 
     Examples
@@ -102,8 +103,8 @@ def spline_velocities(
     n, dof = q.shape
     big_t = np.diff(t)
     if bc == "clamped":
-        vs = np.zeros(dof) if v_start is None else v_start
-        ve = np.zeros(dof) if v_end is None else v_end
+        vs = np.zeros(dof) if v0 is None else v0
+        ve = np.zeros(dof) if v1 is None else v1
         v = np.empty((n, dof))
         v[0], v[-1] = vs, ve
         if n == 2:
@@ -182,14 +183,15 @@ def _periodic_velocities(big_t: FloatArray, q: FloatArray) -> FloatArray:
 
 def cubic_spline(
     knots: Knots,
-    bc: str = "clamped",
-    v_start: FloatArray | None = None,
-    v_end: FloatArray | None = None,
+    *,
+    bc: SplineEnds = "clamped",
+    v0: FloatArray | None = None,
+    v1: FloatArray | None = None,
 ) -> tuple[PiecewisePolynomial, FloatArray]:
     """The cubic spline through ``knots`` and its knot velocities (rad/s).
 
     See :func:`spline_velocities` for the parameters; ``knots.q`` must already satisfy
     :func:`check_periodic` for ``bc="periodic"``.
     """
-    v = spline_velocities(knots.t, knots.q, bc, v_start, v_end)
+    v = spline_velocities(knots.t, knots.q, bc=bc, v0=v0, v1=v1)
     return PiecewisePolynomial(knots.t, cubic_coefficients(knots.t, knots.q, v)), v

@@ -32,7 +32,7 @@ def state_to_state_motion(spec: MotionSpec) -> SynchronizedMotion:
         common duration (joints numbered from 1).
     """
     limits = spec.limits
-    v_max, v_min, a_max, a_min, j = signed_profile_limits(limits, "double_s")
+    v_max, v_min, a_max, a_min, j = signed_profile_limits(limits, law="double_s")
     plan = plan_state_to_state(spec.h, spec.v0, spec.a0, spec.v1, spec.a1, v_max, v_min, a_max, a_min, j,
                                duration=spec.duration, limits=limits)
     plan = keep_in_range(plan, spec.q0, spec.h, spec.v0, spec.a0, spec.v1, spec.a1, v_max, v_min, a_max, a_min, j,
@@ -46,8 +46,8 @@ def state_to_state_motion(spec: MotionSpec) -> SynchronizedMotion:
                 f"state (the next one all can is {plan.duration:.9g} s) — limits {limits!r}"
             )
     traj = plan.trajectory(spec.q0, spec.v0, spec.a0)
-    motion = SynchronizedMotion(traj, law="double_s", binding=plan.binding, binding_joint=plan.binding_joint,
-                                synchronization="time", min_durations=plan.min_durations, limits=limits)
+    motion = SynchronizedMotion(traj, law="double_s", binding=plan.binding, sync="time",
+                                min_durations=plan.min_durations, limits=limits)
     if not np.any(plan.brake_time > 0.0):  # a brake-first start is outside the limits by definition
         verify_motion(traj, limits, what="double_s state-to-state motion")
     return motion

@@ -6,10 +6,10 @@ polynomials of the named degrees: 3-5-3 uses cubics at the ends and a quintic in
 middle; 4-3-4 uses quartics at the ends and a cubic in the middle. Both have 14
 coefficients per joint, fixed by 14 conditions:
 
-* start: position, velocity ``v_start``, acceleration ``a_start`` (default 0);
+* start: position, velocity ``v0``, acceleration ``a0`` (default 0);
 * lift-off and set-down: position reached from both sides, velocity and acceleration
   continuous (4 conditions each);
-* goal: position, velocity ``v_end``, acceleration ``a_end`` (default 0).
+* goal: position, velocity ``v1``, acceleration ``a1`` (default 0).
 
 The system is solved for all joints at once, in each segment's normalised time
 ``u = τ/T_i ∈ [0, 1]`` (rows scaled so velocities carry ``T`` and accelerations ``T²``).
@@ -43,10 +43,10 @@ def three_segment(
     knots: Knots,
     degrees: tuple[int, int, int],
     *,
-    v_start: FloatArray,
-    v_end: FloatArray,
-    a_start: FloatArray,
-    a_end: FloatArray,
+    v0: FloatArray,
+    v1: FloatArray,
+    a0: FloatArray,
+    a1: FloatArray,
 ) -> PiecewisePolynomial:
     """The three-segment trajectory of the given degrees through four knots.
 
@@ -56,9 +56,9 @@ def three_segment(
         Exactly 4 knots (start, lift-off, set-down, goal); times s, points rad.
     degrees : (int, int, int)
         Polynomial degree of each segment, with ``Σ (d + 1) = 14``.
-    v_start, v_end : ndarray, shape (dof,)
+    v0, v1 : ndarray, shape (dof,)
         Boundary velocities, rad/s.
-    a_start, a_end : ndarray, shape (dof,)
+    a0, a1 : ndarray, shape (dof,)
         Boundary accelerations, rad/s².
 
     Returns
@@ -91,7 +91,7 @@ def three_segment(
         a[row, offs[seg] : offs[seg + 1]] += scale * _basis(degrees[seg], u, order)
 
     # start: q, T·q̇, T²·q̈ of segment 0 at u = 0
-    for order, value in ((0, q[0]), (1, v_start * big_t[0]), (2, a_start * big_t[0] ** 2)):
+    for order, value in ((0, q[0]), (1, v0 * big_t[0]), (2, a0 * big_t[0] ** 2)):
         put(0, 0.0, order, 1.0)
         b[row] = value
         row += 1
@@ -110,7 +110,7 @@ def three_segment(
         put(left, 1.0, 2, 1.0)
         put(right, 0.0, 2, -ratio * ratio)
         row += 1
-    for order, value in ((0, q[3]), (1, v_end * big_t[2]), (2, a_end * big_t[2] ** 2)):
+    for order, value in ((0, q[3]), (1, v1 * big_t[2]), (2, a1 * big_t[2] ** 2)):
         put(2, 1.0, order, 1.0)
         b[row] = value
         row += 1

@@ -17,49 +17,57 @@ Method:
 3. The optimised durations are scaled uniformly once more so that the limits hold
    exactly at every instant (exact per-piece peaks), and the result is kept only if it is
    faster than the reference — so it never loses to uniform scaling.
+
+The result is itself the trajectory (:class:`~motionstack.trajectory.TrajectoryResult`):
+``duration``, ``dof`` and ``sample(t)`` are the fastest spline's, and it carries its
+``report`` against the limits (exact per-piece peaks) and its ``warnings``.
 """
 
 from __future__ import annotations
 
 import time
+import warnings as warnings_module
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike
 from scipy.optimize import minimize
 
-from ..errors import InvalidInput
-from ..limits import JointLimits
+from ..errors import InvalidInput, LimitWarning
+from ..limits import ConstraintReport, JointLimits
 from ..timing.extrema import verify_limits
+from ..timing.limit_report import exact_report
+from ..trajectory import TrajectoryResult
 from ..validation import FloatArray, check_choice
 from .cubic import cubic_coefficients
 from .interpolated import InterpolatedTrajectory
 from .knots import Knots, as_knot_times, as_knot_vector, as_limits, as_points
 from .segment_timing import fastest_uniform, rest_to_rest_durations
-from .spline import SPLINE_ENDS, check_periodic, cubic_spline, spline_velocities
+from .spline import SPLINE_ENDS, SplineEnds, check_periodic, cubic_spline, spline_velocities
 
 __all__ = ["TravelTimeResult", "min_time_spline"]
 
 
 
 @dataclass(frozen=True, slots=True, eq=False)
-class TravelTimeResult:
-    """Optimised spline timing, reported against the best uniform time scaling.
+class TravelTimeResult(TrajectoryResult):
+    """The fastest spline timing found: a trajectory, reported against the best uniform time scaling.
+
+    It *is* its trajectory (``duration`` s, ``dof``, ``sample(t)``: those of
+    :attr:`trajectory`), and carries what was computed about it.
 
     Attributes
     ----------
     trajectory : InterpolatedTrajectory
         The fastest spline found (method ``"spline"``); respects the limits everywhere.
     durations : ndarray, shape (n − 1,)
-        Its segment durations ``T_k``, s.
-    duration : float
-        ``Σ T_k``, s (the trajectory's duration; ``total_time`` is an alias).
+        Its segment durations ``T_k``, s (they sum to ``duration``).
     uniform_trajectory : InterpolatedTrajectory
         The reference: the initial timing scaled uniformly to the limits.
     uniform_durations : ndarray, shape (n − 1,)
         The reference's segment durations, s.
     uniform_duration : float
-        The reference's duration, s (``≥ duration``; ``uniform_total_time`` is an alias).
+        The reference's duration, s (``≥ duration``).
     optimizer_converged : bool
         Whether SLSQP reported success.
     optimizer_message : str
@@ -68,11 +76,17 @@ class TravelTimeResult:
         SLSQP iterations.
     solve_time : float
         Wall-clock time of the whole computation, s.
+    report : ConstraintReport
+        The trajectory against the limits, from its exact per-piece extrema:
+        ``report.peak_values()`` (SI), ``report.peak_fractions()``, ``report.binding`` (the
+        limit closest to its bound, joint from 1).
+    warnings : tuple of str
+        What was said while it was computed: an optimiser that stopped without converging,
+        and every :class:`~motionstack.LimitWarning` raised (also emitted as such).
     """
 
     trajectory: InterpolatedTrajectory
     durations: FloatArray
-    duration: float
     uniform_trajectory: InterpolatedTrajectory
     uniform_durations: FloatArray
     uniform_duration: float
@@ -80,16 +94,8 @@ class TravelTimeResult:
     optimizer_message: str
     iterations: int
     solve_time: float
-
-    @property
-    def total_time(self) -> float:
-        """Alias of :attr:`duration`, s (the name before 0.x; kept for existing callers)."""
-        return self.duration
-
-    @property
-    def uniform_total_time(self) -> float:
-        """Alias of :attr:`uniform_duration`, s."""
-        return self.uniform_duration
+    report: ConstraintReport
+    warnings: tuple[str, ...] = ()
 
     @property
     def time_saved(self) -> float:
@@ -112,9 +118,9 @@ def min_time_spline(
     limits: JointLimits,
     *,
     times: ArrayLike | None = None,
-    bc: str = "clamped",
-    v_start: ArrayLike | None = None,
-    v_end: ArrayLike | None = None,
+    bc: SplineEnds = "clamped",
+    v0: ArrayLike | None = None,
+    v1: ArrayLike | None = None,
     max_iterations: int = 200,
 ) -> TravelTimeResult:
     """The cubic spline through ``points`` with the least total time meeting ``limits``.
@@ -132,7 +138,7 @@ def min_time_spline(
         Default: the fastest synchronised rest-to-rest durations.
     bc : {"clamped", "natural", "periodic"}
         Spline end conditions.
-    v_start, v_end : array_like, shape (dof,), optional
+    v0, v1 : array_like, shape (dof,), optional
         End velocities for ``clamped`` (default 0), rad/s.
     max_iterations : int
         SLSQP iteration cap.
@@ -140,13 +146,19 @@ def min_time_spline(
     Returns
     -------
     TravelTimeResult
-        The optimised trajectory and the uniform-scaling reference.
+        The optimised trajectory (the result samples as it), the uniform-scaling
+        reference, the report against the limits and the warnings.
 
     Raises
     ------
     InvalidInput
         Bad points/limits, missing velocity/acceleration limits, periodic ends with first ≠
         last point, an end velocity above the velocity limit.
+
+    Warns
+    -----
+    LimitWarning
+        Whatever the limit check says about the result (also in ``warnings``).
 
     Notes
     -----
@@ -158,8 +170,10 @@ def min_time_spline(
     >>> import numpy as np
     >>> from motionstack import JointLimits
     >>> res = min_time_spline(np.radians([10, 20, 0, 30, 40]), JointLimits(velocity=1.0, acceleration=2.0))
-    >>> res.duration <= res.uniform_duration
-    True
+    >>> res.duration <= res.uniform_duration, res.sample([0.0, res.duration]).q.shape
+    (True, (2, 1))
+    >>> res.report.binding.quantity in ("velocity", "acceleration"), round(res.report.binding.fraction, 6)
+    (True, 1.0)
     """
     clock = time.perf_counter()
     q = as_points(points)
@@ -169,11 +183,11 @@ def min_time_spline(
     lim = as_limits(limits, dof)
     lim.require("velocity", "acceleration")
     bc = check_choice("bc", bc, SPLINE_ENDS)
-    if bc != "clamped" and (v_start is not None or v_end is not None):
-        raise InvalidInput(f"`v_start`/`v_end` only apply to bc='clamped', not bc={bc!r}")
-    vs = as_knot_vector("v_start", 0.0 if v_start is None else v_start, dof)
-    ve = as_knot_vector("v_end", 0.0 if v_end is None else v_end, dof)
-    for name, value in (("v_start", vs), ("v_end", ve)):
+    if bc != "clamped" and (v0 is not None or v1 is not None):
+        raise InvalidInput(f"`v0`/`v1` only apply to bc='clamped', not bc={bc!r}")
+    vs = as_knot_vector("v0", 0.0 if v0 is None else v0, dof)
+    ve = as_knot_vector("v1", 0.0 if v1 is None else v1, dof)
+    for name, value in (("v0", vs), ("v1", ve)):
         over = np.flatnonzero(np.abs(value) > lim.velocity)
         if over.size:
             j = int(over[0])
@@ -193,10 +207,10 @@ def min_time_spline(
 
     def build(d: FloatArray) -> InterpolatedTrajectory:
         knots = Knots(np.concatenate([[0.0], np.cumsum(d)]), q)
-        pp, _ = cubic_spline(knots, bc, vs, ve)
+        pp, _ = cubic_spline(knots, bc=bc, v0=vs, v1=ve)
         params: dict[str, object] = {"bc": bc, "timing": "min_time_spline"}
         if bc == "clamped":
-            params.update(v_start=vs, v_end=ve)
+            params.update(v0=vs, v1=ve)
         return InterpolatedTrajectory("spline", pp, knots, parameters=params)
 
     uniform = fastest_uniform(build, d0, lim, what="min_time_spline").trajectory
@@ -217,19 +231,32 @@ def min_time_spline(
                 message += "; optimised timing kept"
             else:
                 message += "; no gain over uniform scaling, uniform kept"
-    verify_limits(best.piecewise, lim, what="min_time_spline", knot_times=best.knot_times)
+    said = [] if converged else [f"min_time_spline: the optimiser stopped without converging ({message})"]
+    with warnings_module.catch_warnings(record=True) as caught:
+        warnings_module.simplefilter("always", LimitWarning)
+        verify_limits(best.piecewise, lim, what="min_time_spline", knot_times=best.knot_times)
+    for w in caught:
+        warnings_module.warn(w.message, w.category, stacklevel=2)
+        said.append(str(w.message))
     return TravelTimeResult(
         trajectory=best,
-        durations=np.diff(best.knot_times),
-        duration=best_total,
+        durations=_frozen(np.diff(best.knot_times)),
         uniform_trajectory=uniform,
-        uniform_durations=d_uniform,
+        uniform_durations=_frozen(d_uniform),
         uniform_duration=total_uniform,
         optimizer_converged=bool(converged),
         optimizer_message=message,
         iterations=int(iterations),
         solve_time=time.perf_counter() - clock,
+        report=exact_report(best, lim),
+        warnings=tuple(said),
     )
+
+
+def _frozen(x: FloatArray) -> FloatArray:
+    out = np.array(x, dtype=np.float64)
+    out.flags.writeable = False
+    return out
 
 
 def _optimise(
@@ -251,7 +278,7 @@ def _optimise(
     def constraints(x: FloatArray) -> FloatArray:
         d = x * d_ref
         t = np.concatenate([[0.0], np.cumsum(d)])
-        c = cubic_coefficients(t, q, spline_velocities(t, q, bc, vs, ve))  # (dof, K, 4)
+        c = cubic_coefficients(t, q, spline_velocities(t, q, bc=bc, v0=vs, v1=ve))  # (dof, K, 4)
         a1, a2, a3 = c[..., 1], c[..., 2], c[..., 3]
         flat = np.abs(a3) * d <= 1e-12 * (np.abs(a2) + 1e-300)
         with np.errstate(divide="ignore", invalid="ignore"):

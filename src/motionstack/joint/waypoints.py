@@ -21,7 +21,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..errors import InvalidInput, LimitViolation
-from ..limits import JointLimits
+from ..limits import Binding, JointLimits
 from ..timing.axis_motion import MotionSpec, SynchronizedMotion, motion_spec, verify_motion
 from ..timing.piecewise import PiecewisePolynomial
 from ..timing.position_limited import keep_in_range
@@ -43,9 +43,10 @@ class WaypointMotion(SynchronizedMotion):
 
     Behaves as a :class:`~motionstack.Trajectory` (``duration`` s, ``dof``, ``sample``)
     and as a :class:`~motionstack.joint.PointToPoint` (``law`` ``"double_s"``,
-    ``synchronization`` ``"time"``, ``peak``, :meth:`extrema`), with ``binding``
-    ``"waypoints"`` and ``min_durations`` each joint's sum over the segments of its own
-    minimum segment duration (s) for the chosen pass states.
+    ``sync`` ``"time"``, ``peak``, :meth:`extrema`, ``report``), with ``binding`` of
+    quantity ``"waypoints"`` (its joint, from 1, the one whose ``min_durations`` is the
+    longest) and ``min_durations`` each joint's sum over the segments of its own minimum
+    segment duration (s) for the chosen pass states.
 
     Attributes
     ----------
@@ -64,8 +65,8 @@ class WaypointMotion(SynchronizedMotion):
     def __init__(self, trajectory: PiecewisePolynomial, *, waypoints: FloatArray, segment_durations: FloatArray,
                  pass_velocities: FloatArray, pass_accelerations: FloatArray, min_durations: FloatArray,
                  limits: JointLimits) -> None:
-        super().__init__(trajectory, law="double_s", binding="waypoints", binding_joint=int(np.argmax(min_durations)),
-                         synchronization="time", min_durations=min_durations, limits=limits)
+        super().__init__(trajectory, law="double_s", binding=Binding("waypoints", int(np.argmax(min_durations)) + 1),
+                         sync="time", min_durations=min_durations, limits=limits)
         self.waypoints = _frozen(waypoints)
         self.segment_durations = _frozen(segment_durations)
         self.waypoint_times = _frozen(np.cumsum(segment_durations)[:-1])
@@ -180,7 +181,7 @@ def waypoint_motion(spec: MotionSpec, waypoints: ArrayLike, pass_velocities: Arr
     h = np.diff(points, axis=0)
     h = np.where(np.abs(h) < 1e-14, 0.0, h)
     space = PassStateSpace(h, (spec.v0, spec.a0), (spec.v1, spec.a1), vel_given, acc_given, v, a, j,
-                           signed_profile_limits(limits, "double_s"))
+                           signed_profile_limits(limits, law="double_s"))
     u, _ = optimise_pass_states(space)
     cache: dict[bytes, _Segment] = {}
     for scale in (1.0, *_POSITION_FALLBACK):
@@ -330,7 +331,7 @@ def _chain_trajectory(points: FloatArray, h: FloatArray, spec: MotionSpec, vel: 
     _SegmentFailed
         A segment whose profiles cannot be constructed.
     """
-    signed = signed_profile_limits(spec.limits, "double_s")
+    signed = signed_profile_limits(spec.limits, law="double_s")
     full_v = np.concatenate([spec.v0[None], vel, spec.v1[None]])
     full_a = np.concatenate([spec.a0[None], acc, spec.a1[None]])
     breaks, coeffs, seg_t, brakes = [], [], [], []

@@ -4,9 +4,9 @@
 point-to-point timer reads — :func:`motionstack.timing.multi_axis.synchronize` (laws and
 profiles, shared with the Cartesian package) and
 :func:`motionstack.joint.point_to_point`. :class:`SynchronizedMotion` is their result:
-the trajectory, what bound its duration, each axis's own minimum duration, and exact
-extrema (from the polynomial pieces, or the normalised law's/profile's extrema scaled by
-the displacement).
+the trajectory, what bound its duration (a :class:`~motionstack.limits.Binding`), each
+axis's own minimum duration, exact extrema (from the polynomial pieces, or the normalised
+law's/profile's extrema scaled by the displacement) and the constraint report built on them.
 """
 
 from __future__ import annotations
@@ -18,7 +18,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..errors import InvalidInput, LimitViolation
-from ..limits import JointLimits, joint_constraints
+from ..limits import Binding, ConstraintReport, JointLimits, joint_constraints
 from ..trajectory import JointSamples
 from ..validation import (
     FloatArray,
@@ -35,18 +35,18 @@ from .extrema import (
     verify_limits,
     warn_acceleration_steps,
 )
+from .limit_report import exact_report
 from .piecewise import PiecewisePolynomial
+from .sync_modes import POINT_TO_POINT_SYNC, PointToPointSync
 from .synchronized import ProfileParameter, SynchronizedTrajectory
 
 __all__ = [
     "LAW_NAMES",
     "PROFILE_LAWS",
-    "SYNC_MODES",
     "TINY_MOTION",
     "LawChoice",
     "MotionSpec",
     "ProfileLaw",
-    "SyncChoice",
     "SynchronizedMotion",
     "check_given_duration",
     "motion_extrema",
@@ -60,8 +60,6 @@ LawChoice = Literal["cubic", "quintic", "septic", "harmonic", "cycloidal", "trap
 LAW_NAMES: tuple[str, ...] = get_args(LawChoice)
 ProfileLaw = Literal["trapezoidal", "double_s"]
 PROFILE_LAWS: tuple[str, ...] = get_args(ProfileLaw)
-SyncChoice = Literal["phase", "time"]
-SYNC_MODES: tuple[str, ...] = get_args(SyncChoice)
 _DURATION_RTOL = 1e-9  # a given duration may undercut the minimum by this much (rounding)
 TINY_MOTION = 1e-14  # rad: smaller displacements are treated as none
 _ORDERS = {"velocity": 1, "acceleration": 2, "jerk": 3}
@@ -87,8 +85,8 @@ class MotionSpec:
         Requested duration, s.
     law : str
         One of :data:`LAW_NAMES`.
-    sync : str
-        ``"phase"`` or ``"time"``.
+    sync : {"phase", "time"}
+        How the joints are synchronised (:data:`~motionstack.timing.PointToPointSync`).
     accel_time : float or None
         Trapezoid acceleration time over a duration without limits, s.
     """
@@ -103,7 +101,7 @@ class MotionSpec:
     limits: JointLimits | None
     duration: float | None
     law: str
-    sync: str
+    sync: PointToPointSync
     accel_time: float | None
 
     @property
@@ -133,7 +131,7 @@ def motion_spec(
     v1: ArrayLike | None = None,
     a0: ArrayLike | None = None,
     a1: ArrayLike | None = None,
-    sync: SyncChoice = "phase",
+    sync: PointToPointSync = "phase",
     accel_time: float | None = None,
 ) -> MotionSpec:
     """Validate a point-to-point problem (parameters as for :func:`motionstack.joint.point_to_point`).
@@ -160,7 +158,7 @@ def motion_spec(
     (2, [1.0, 0.0])
     """
     law = check_choice("law", law, LAW_NAMES)
-    sync = check_choice("sync", sync, SYNC_MODES)
+    sync = check_choice("sync", sync, POINT_TO_POINT_SYNC)
     q0 = as_vector("q0", q0)
     dof = q0.shape[0]
     if dof == 0:
@@ -269,14 +267,15 @@ class SynchronizedMotion:
         The underlying trajectory.
     law : str
         The law or profile used.
-    binding : str
-        What set the duration: ``"velocity"``, ``"acceleration"``, ``"jerk"``,
-        ``"position"`` (a joint's range: its fastest in-range profile), ``"duration"`` (given), ``"synchronization"`` (a boundary-velocity axis could not
-        last the slowest axis's time) or ``"none"`` (no motion).
-    binding_joint : int
-        The axis whose limit binds, **0-based** index (-1 when none); messages say
-        ``joint binding_joint + 1``.
-    synchronization : str
+    binding : Binding or None
+        The limit that set the duration (:class:`~motionstack.limits.Binding`, ``fraction``
+        1.0): ``quantity`` ``"velocity"``, ``"acceleration"`` or ``"jerk"`` of ``joint``
+        (numbered from 1); ``"position"`` (a joint's range: its fastest in-range profile);
+        ``"synchronization"`` with ``joint`` ``None`` (a joint with boundary states could
+        not last the slowest joint's own minimum, so all last longer); ``"waypoints"`` for
+        a motion through waypoints (the joint whose segments take longest). ``None`` when
+        no limit set it: a given ``duration``, or no motion.
+    sync : {"phase", "time"}
         ``"phase"`` (one normalised profile) or ``"time"`` (start and stop together).
     min_durations : ndarray, shape (dof,)
         Each axis's own minimum duration under the limits, s (Ruckig's
@@ -285,21 +284,20 @@ class SynchronizedMotion:
         The limits it was timed and verified with.
     """
 
-    __slots__ = ("trajectory", "law", "binding", "binding_joint", "synchronization", "min_durations",
-                 "limits", "_peak")
+    __slots__ = ("trajectory", "law", "binding", "sync", "min_durations", "limits", "_peak", "_report")
 
-    def __init__(self, trajectory: SynchronizedTrajectory | PiecewisePolynomial, *, law: str, binding: str,
-                 binding_joint: int, synchronization: str, min_durations: FloatArray,
+    def __init__(self, trajectory: SynchronizedTrajectory | PiecewisePolynomial, *, law: str,
+                 binding: Binding | None, sync: PointToPointSync, min_durations: FloatArray,
                  limits: JointLimits | None) -> None:
         self.trajectory = trajectory
         self.law = law
         self.binding = binding
-        self.binding_joint = int(binding_joint)
-        self.synchronization = synchronization
+        self.sync = sync
         self.min_durations = np.asarray(min_durations, dtype=np.float64)
         self.min_durations.flags.writeable = False
         self.limits = limits
         self._peak: dict[str, FloatArray] | None = None
+        self._report: ConstraintReport | None = None
 
     @property
     def duration(self) -> float:
@@ -342,10 +340,21 @@ class SynchronizedMotion:
             self._peak = {name: self.extrema(order).peak for name, order in _ORDERS.items()}
         return self._peak
 
+    @property
+    def report(self) -> ConstraintReport:
+        """The motion against its :attr:`limits`, from the exact extrema (computed on first use).
+
+        ``report.peak_values()`` per joint (SI), ``report.peak_fractions()`` (fractions of
+        the limits), ``report.binding`` the limit closest to its bound; empty without limits.
+        """
+        if self._report is None:
+            self._report = exact_report(self, self.limits)
+        return self._report
+
     def __repr__(self) -> str:
         return (
             f"{type(self).__name__}(law={self.law!r}, dof={self.dof}, duration={self.duration:.6g}, "
-            f"binding={self.binding!r}, synchronization={self.synchronization!r})"
+            f"binding={self.binding!r}, sync={self.sync!r})"
         )
 
 

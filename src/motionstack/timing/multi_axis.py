@@ -63,8 +63,8 @@ def synchronize(spec: MotionSpec) -> SynchronizedMotion:
     >>> from motionstack import JointLimits
     >>> lim = JointLimits(velocity=[2.0, 2.0], acceleration=[5.0, 5.0], jerk=[50.0, 50.0])
     >>> m = synchronize(motion_spec([0.0, 0.0], [1.0, -0.5], limits=lim))
-    >>> round(m.duration, 4), m.binding, m.min_durations.round(4).tolist()
-    (1.0, 'velocity', [1.0, 0.7403])
+    >>> round(m.duration, 4), m.binding.describe(), m.min_durations.round(4).tolist()
+    (1.0, 'joint 1 velocity (100 % of its limit)', [1.0, 0.7403])
     """
     if not isinstance(spec, MotionSpec):
         raise InvalidInput(f"`spec` must be a MotionSpec (see motion_spec), got {type(spec).__name__}")
@@ -86,7 +86,7 @@ def _synchronize_law(spec: MotionSpec) -> SynchronizedMotion:
     """A normalised law on every axis over one duration: the slowest axis's or the given one."""
     if spec.accel_time is not None:
         raise InvalidInput("`accel_time` applies to law 'trapezoidal' over a duration without limits")
-    big_t, binding, joint = spec.duration, "duration", -1
+    big_t, binding = spec.duration, None
     h, limits = spec.h, spec.limits
     min_durations = np.zeros(spec.dof)
     if limits is not None:
@@ -95,11 +95,11 @@ def _synchronize_law(spec: MotionSpec) -> SynchronizedMotion:
                                jerk=limits.jerk)
         min_durations = np.max(np.stack(list(res.by_limit.values())), axis=0)
         if big_t is None:
-            big_t, binding, joint = res.duration, res.binding, res.joint
+            big_t, binding = res.duration, res.binding
         else:
             check_given_duration(big_t, res.duration)
     if not np.any(h):
-        big_t, binding, joint = 0.0, "none", -1
+        big_t, binding = 0.0, None
     law = get_law(spec.law)
     if big_t > 0.0:
         # |h|·σ⁽ⁿ⁾/Tⁿ must stay finite: a huge displacement over a short time overflows.
@@ -110,5 +110,5 @@ def _synchronize_law(spec: MotionSpec) -> SynchronizedMotion:
         check_finite_result("peak velocity/acceleration/jerk", peaks,
                             cause="`q1 − q0` is too large for `duration` (the motion's derivatives overflow)")
     traj = SynchronizedTrajectory(spec.q0, h, LawParameter(law, big_t))
-    return SynchronizedMotion(traj, law=spec.law, binding=binding, binding_joint=joint, synchronization="phase",
+    return SynchronizedMotion(traj, law=spec.law, binding=binding, sync="phase",
                               min_durations=min_durations, limits=limits)

@@ -194,7 +194,7 @@ class PiecewisePolynomial:
         return self._rows
 
     # -- analysis and conversion --------------------------------------------------------
-    def derivative(self, order: int = 1) -> PiecewisePolynomial:
+    def derivative(self, *, order: int = 1) -> PiecewisePolynomial:
         """The ``order``-th time derivative, on the same breakpoints.
 
         Parameters

@@ -38,7 +38,7 @@ import math
 import numpy as np
 
 from ..errors import LimitViolation
-from ..limits import JointLimits
+from ..limits import Binding, JointLimits
 from ..validation import FloatArray
 from .cruise_kernel import velocity_change
 from .fixed_duration_profile import cruise_profile, scaled_limit_profile
@@ -416,13 +416,13 @@ def keep_in_range(plan: StatePlan, q0: FloatArray, h: FloatArray, v0: FloatArray
     for k, ax in enumerate(axes):  # the fixed-duration families reach their targets to 1e-10: polish
         polish(ax.v0, ax.a0, durations[k], jerk[k], ax.pf - ax.p0, ax.vf, ax.af, big_t, ax.lim[2], ax.lim[3])
     slowest = int(np.argmax(t_min))
-    binding, joint = plan.binding, plan.binding_joint
+    binding = plan.binding
     if big_t > float(np.max(t_min)) * (1 + _SAME_T):
-        binding, joint = ("duration" if duration is not None else "synchronization"), -1
+        binding = None if duration is not None else Binding("synchronization", None)
     elif stretch[slowest].optimum is not None:
-        binding, joint = "position", slowest
+        binding = Binding("position", slowest + 1)
     brake_time = durations[:, 0] + durations[:, 1]
-    return StatePlan(durations, jerk, big_t, t_min, brake_time, binding, joint)
+    return StatePlan(durations, jerk, big_t, t_min, brake_time, binding)
 
 
 def _first_lasting(s: _Stretch, big_t: float) -> float:

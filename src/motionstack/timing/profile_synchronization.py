@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import InvalidInput, LimitViolation
-from ..limits import JointLimits
+from ..limits import Binding, JointLimits
 from ..validation import FloatArray, check_finite_result
 from .axis_motion import MotionSpec, SynchronizedMotion, check_given_duration
 from .laws import get_law
@@ -66,7 +66,7 @@ def profile_limits(limits: JointLimits, law: str) -> tuple[FloatArray, FloatArra
     return limits.velocity, limits.acceleration, jerk
 
 
-def signed_profile_limits(limits: JointLimits, law: str = "double_s") -> tuple[FloatArray, ...]:
+def signed_profile_limits(limits: JointLimits, *, law: str = "double_s") -> tuple[FloatArray, ...]:
     """``(v_max, v_min, a_max, a_min, j)``, shape (dof,) each: the signed bounds (rad/s,
     rad/s², and the jerk limit rad/s³; ``inf`` for ``trapezoidal``) in the argument order
     of :func:`~motionstack.timing.state_motion.plan_state_to_state`.
@@ -163,28 +163,28 @@ def synchronize_profiles(spec: MotionSpec) -> SynchronizedMotion:
         raise InvalidInput("`accel_time` applies to law 'trapezoidal' over a duration without limits")
     v, a, j = profile_limits(limits, law)
     roots = peak_roots(h, v0, v1, v, a, j) if has_vel else None  # shared by the searches below
-    nodes = peak_nodes(h, v0, v1, v, a, j, roots) if has_vel else None
-    shape = solve_time_optimal(h, v0, v1, v, a, j, roots)
+    nodes = peak_nodes(h, v0, v1, v, a, j, roots=roots) if has_vel else None
+    shape = solve_time_optimal(h, v0, v1, v, a, j, roots=roots)
     t_joint = shape.duration
     slowest = int(np.argmax(t_joint))
     t_min = float(t_joint[slowest])
-    binding = _binding_of(float(shape.vp[slowest]), float(v0[slowest]), float(v1[slowest]), float(v[slowest]),
-                          float(a[slowest]), float(j[slowest]), float(shape.tv[slowest]))
-    joint = slowest
+    quantity = _binding_of(float(shape.vp[slowest]), float(v0[slowest]), float(v1[slowest]), float(v[slowest]),
+                           float(a[slowest]), float(j[slowest]), float(shape.tv[slowest]))
+    binding: Binding | None = Binding(quantity, slowest + 1)
     if big_t is not None:
         check_given_duration(big_t, t_min)
         big_t = max(big_t, t_min)
-        binding, joint = "duration", -1
+        binding = None  # a given duration
     target = t_min if big_t is None else big_t
     if t_min == 0.0 and target == 0.0:
         traj = SynchronizedTrajectory(q0, h, LawParameter(get_law("cubic"), 0.0))
-        return SynchronizedMotion(traj, law=law, binding="none", binding_joint=-1, synchronization="phase",
+        return SynchronizedMotion(traj, law=law, binding=None, sync="phase",
                                   min_durations=t_joint, limits=limits)
     if not has_vel and spec.sync == "phase":
         phased = _phase_profile(h, v, a, j, target)
         if phased is not None:
             traj = SynchronizedTrajectory(q0, h, ProfileParameter(phased))
-            return SynchronizedMotion(traj, law=law, binding=binding, binding_joint=joint, synchronization="phase",
+            return SynchronizedMotion(traj, law=law, binding=binding, sync="phase",
                                       min_durations=t_joint, limits=limits)
     still = (h == 0.0) & (v0 == 0.0) & (v1 == 0.0)  # joints that stay put
     t_sync = np.float64(target)
@@ -201,9 +201,9 @@ def synchronize_profiles(spec: MotionSpec) -> SynchronizedMotion:
         # Boundary velocities: some durations are blocked for some joints; find the
         # smallest duration every joint can last exactly, then each joint's profile. A
         # joint asked for its own minimum keeps its time-optimal profile.
-        table = duration_table(h, v0, v1, v, a, j, nodes)
+        table = duration_table(h, v0, v1, v, a, j, nodes=nodes)
         t_sync = np.float64(common_duration(t_joint, still, table, t_start=target))
-        fixed = solve_fixed_duration(h, v0, v1, v, a, j, np.full(dof, t_sync), nodes)
+        fixed = solve_fixed_duration(h, v0, v1, v, a, j, np.full(dof, t_sync), nodes=nodes)
         own = np.abs(t_sync - t_joint) <= _OWN_MIN_RTOL * t_sync
         fixed_vp = np.where(still, 0.0, np.where(own, shape.vp, fixed.vp))
         fixed_tv = np.where(still, t_sync, np.where(own, shape.tv, fixed.tv))
@@ -215,12 +215,12 @@ def synchronize_profiles(spec: MotionSpec) -> SynchronizedMotion:
             )
         segs = profile_segments(q0, v0, v1, fixed_vp, fixed_tv, a, j)
     if big_t is None and t_sync > t_min * (1 + 1e-12):
-        binding, joint = "synchronization", -1
+        binding = Binding("synchronization", None)
     breaks, coeffs = segments_to_coeffs(*segs)
     end = float(np.max(breaks[:, -1]))
     breaks[:, -1] = end
     traj = PiecewisePolynomial(breaks, coeffs)
-    return SynchronizedMotion(traj, law=law, binding=binding, binding_joint=joint, synchronization="time",
+    return SynchronizedMotion(traj, law=law, binding=binding, sync="time",
                               min_durations=t_joint, limits=limits)
 
 
@@ -270,5 +270,5 @@ def _profile_without_limits(spec: MotionSpec) -> SynchronizedMotion:
                         cause="`duration` is too short for `q1 − q0` (the motion's derivatives overflow)")
     sigma = PiecewisePolynomial(breaks[None, :], coeffs[None, :, :])
     traj = SynchronizedTrajectory(q0, h, ProfileParameter(sigma))
-    return SynchronizedMotion(traj, law=law, binding="duration", binding_joint=-1, synchronization="phase",
+    return SynchronizedMotion(traj, law=law, binding=None, sync="phase",
                               min_durations=np.zeros(spec.dof), limits=None)

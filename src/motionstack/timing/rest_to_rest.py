@@ -19,7 +19,7 @@ __all__ = ["rest_to_rest_duration"]
 _TINY_MOTION = 1e-14  # rad: a shorter rest-to-rest move lasts 0 s (its timing would underflow)
 
 
-def rest_to_rest_duration(h: ArrayLike, v: ArrayLike, a: ArrayLike, j: ArrayLike = math.inf) -> FloatArray:
+def rest_to_rest_duration(h: ArrayLike, v: ArrayLike, a: ArrayLike, *, j: ArrayLike = math.inf) -> FloatArray:
     """Time-optimal rest-to-rest duration over ``|h|`` under limits ``v``, ``a``, ``j``, s.
 
     The one place motionstack computes it (point-to-point timing and profiles, batch

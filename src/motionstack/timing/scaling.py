@@ -13,19 +13,22 @@ from __future__ import annotations
 
 import warnings
 from dataclasses import dataclass
+from types import MappingProxyType
 from typing import Literal
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from ..errors import LimitWarning
+from ..limits import Binding
 from ..validation import FloatArray, as_positive_vector, as_vector
 from .laws import NormalizedLaw, get_law
 
-__all__ = ["Binding", "ScalingResult", "minimum_duration"]
+__all__ = ["BindingQuantity", "ScalingResult", "minimum_duration"]
 
-Binding = Literal["velocity", "acceleration", "jerk", "duration", "none"]
-_BINDINGS: tuple[Binding, ...] = ("velocity", "acceleration", "jerk")
+#: The limits kinematic scaling weighs: the ``quantity`` of its :class:`~motionstack.limits.Binding`.
+BindingQuantity = Literal["velocity", "acceleration", "jerk"]
+_BINDINGS: tuple[BindingQuantity, ...] = ("velocity", "acceleration", "jerk")
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -36,19 +39,17 @@ class ScalingResult:
     ----------
     duration : float
         Smallest duration meeting every limit of every joint, s.
-    binding : str
-        ``"velocity"``, ``"acceleration"`` or ``"jerk"``: the limit that sets ``duration``
-        (``"none"`` for a zero-length motion).
-    joint : int
-        The joint whose limit binds (-1 for a zero-length motion).
-    by_limit : dict[str, ndarray]
-        Per-limit minimum durations, each of shape (dof,) (0 where unlimited).
+    binding : Binding or None
+        The limit that sets ``duration``: its quantity (a :data:`BindingQuantity`), its
+        joint numbered from 1 and ``fraction`` 1.0; ``None`` for a zero-length motion.
+    by_limit : mapping of str to ndarray
+        Per-limit minimum durations (read-only), keyed by :data:`BindingQuantity`, each of
+        shape (dof,) (0 where unlimited).
     """
 
     duration: float
-    binding: Binding
-    joint: int
-    by_limit: dict[str, FloatArray]
+    binding: Binding | None
+    by_limit: MappingProxyType[str, FloatArray]
 
 
 def minimum_duration(
@@ -84,7 +85,7 @@ def minimum_duration(
     --------
     >>> r = minimum_duration("cubic", 40.0, velocity=30.0, acceleration=80.0)
     >>> round(r.duration, 3), r.binding
-    (2.0, 'velocity')
+    (2.0, Binding(quantity='velocity', joint=1, fraction=1.0))
     """
     law = law if isinstance(law, NormalizedLaw) else get_law(law)
     h = np.abs(as_vector("h", h))
@@ -95,10 +96,12 @@ def minimum_duration(
     for name, limit, peak, p in zip(_BINDINGS, (velocity, acceleration, jerk), peaks, powers, strict=True):
         if limit is None:
             by_limit[name] = np.zeros(dof)
+            by_limit[name].flags.writeable = False
             continue
         lim = as_positive_vector(name, limit, size=dof if np.ndim(limit) else None)
         lim = np.broadcast_to(lim, (dof,))
         by_limit[name] = (h * peak / lim) ** (1.0 / p)
+        by_limit[name].flags.writeable = False
     if jerk is not None and not law.jerk_bounded and np.any(h > 0):
         warnings.warn(
             f"law {law.name!r} steps the acceleration at its ends (unbounded jerk); the jerk "
@@ -108,7 +111,8 @@ def minimum_duration(
             stacklevel=2,
         )
     table = np.stack([by_limit[n] for n in _BINDINGS])  # (3, dof)
+    limits = MappingProxyType(by_limit)
     if not np.any(table > 0):
-        return ScalingResult(0.0, "none", -1, by_limit)
+        return ScalingResult(0.0, None, limits)
     k, joint = np.unravel_index(int(np.argmax(table)), table.shape)
-    return ScalingResult(float(table[k, joint]), _BINDINGS[k], int(joint), by_limit)
+    return ScalingResult(float(table[k, joint]), Binding(_BINDINGS[k], int(joint) + 1, 1.0), limits)

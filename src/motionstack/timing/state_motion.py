@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import LimitViolation
-from ..limits import JointLimits
+from ..limits import Binding, JointLimits
 from ..validation import FloatArray
 from .fixed_duration_profile import cruise_profile, scaled_limit_profile
 from .piecewise import PiecewisePolynomial
@@ -32,20 +32,20 @@ class StatePlan:
 
     ``durations`` (s), ``jerk`` (rad/s³); ``duration`` the common duration (s);
     ``min_durations`` each axis's own minimum (s); ``brake_time`` each axis's brake (s);
-    ``binding``/``binding_joint`` what set the duration (0-based joint, −1 for none).
+    ``binding`` the limit that set the duration (a :class:`~motionstack.limits.Binding`,
+    joint from 1; ``None`` for a given duration or no motion).
     """
 
-    __slots__ = ("durations", "jerk", "duration", "min_durations", "brake_time", "binding", "binding_joint")
+    __slots__ = ("durations", "jerk", "duration", "min_durations", "brake_time", "binding")
 
     def __init__(self, durations: FloatArray, jerk: FloatArray, duration: float, min_durations: FloatArray,
-                 brake_time: FloatArray, binding: str, binding_joint: int) -> None:
+                 brake_time: FloatArray, binding: Binding | None) -> None:
         self.durations = durations
         self.jerk = jerk
         self.duration = duration
         self.min_durations = min_durations
         self.brake_time = brake_time
         self.binding = binding
-        self.binding_joint = binding_joint
 
     def trajectory(self, q0: FloatArray, v0: FloatArray, a0: FloatArray) -> PiecewisePolynomial:
         """The piecewise-cubic trajectory of these segments from ``(q0, v0, a0)``."""
@@ -111,7 +111,7 @@ def plan_state_to_state(h: FloatArray, v0: FloatArray, a0: FloatArray, v1: Float
     jerk = np.zeros((dof, 9))
     brake_time = np.zeros(dof)
     slowest = int(np.argmax(t_min))
-    binding, joint = "none", -1
+    binding: Binding | None = None
     for k, (_n, best, brk, pt, pj) in enumerate(profiles):
         if best == -2:  # stays put
             durations[k, 8] = t_sync
@@ -142,12 +142,12 @@ def plan_state_to_state(h: FloatArray, v0: FloatArray, a0: FloatArray, v1: Float
                 )
             durations[k, 2:], jerk[k, 2:] = seg
         if k == slowest:
-            binding, joint = _shape_binding(durations[k, 2:]), k
+            binding = Binding(_shape_binding(durations[k, 2:]), k + 1)
     if duration is not None and t_sync > float(np.max(t_min)) * (1 + _SAME_T):
-        binding, joint = "duration", -1
+        binding = None  # a given duration
     elif t_sync > float(np.max(t_min)) * (1 + _SAME_T):
-        binding, joint = "synchronization", -1
-    return StatePlan(durations, jerk, t_sync, t_min, brake_time, binding, joint)
+        binding = Binding("synchronization", None)
+    return StatePlan(durations, jerk, t_sync, t_min, brake_time, binding)
 
 
 def _after_brake(h: float, v0: float, a0: float, brk: FloatArray) -> tuple[float, float, float]:

@@ -199,7 +199,7 @@ def peak_roots(h: ArrayLike, v0: ArrayLike, v1: ArrayLike, v: ArrayLike, a: Arra
     return _peak_roots(h, v0, v1, a, j, v)
 
 
-def solve_time_optimal(h: ArrayLike, v0: ArrayLike, v1: ArrayLike, v: ArrayLike, a: ArrayLike, j: ArrayLike,
+def solve_time_optimal(h: ArrayLike, v0: ArrayLike, v1: ArrayLike, v: ArrayLike, a: ArrayLike, j: ArrayLike, *,
                        roots: FloatArray | None = None) -> ProfileShape:
     """Time-optimal peak-velocity profile for displacement ``h`` from ``v0`` to ``v1``.
 
@@ -212,7 +212,7 @@ def solve_time_optimal(h: ArrayLike, v0: ArrayLike, v1: ArrayLike, v: ArrayLike,
     if rest:
         vp, tv = rest_to_rest_peak(h, v, a, j)
         vp = np.copysign(vp, h)
-        return ProfileShape(vp, tv, rest_to_rest_duration(h, v, a, j))
+        return ProfileShape(vp, tv, rest_to_rest_duration(h, v, a, j=j))
     best_t = np.full(h.shape, np.inf)
     best_vp = np.zeros(h.shape)
     best_tv = np.zeros(h.shape)
@@ -244,7 +244,7 @@ def solve_time_optimal(h: ArrayLike, v0: ArrayLike, v1: ArrayLike, v: ArrayLike,
     return ProfileShape(best_vp, best_tv, best_t)
 
 
-def peak_nodes(h: ArrayLike, v0: ArrayLike, v1: ArrayLike, v: ArrayLike, a: ArrayLike, j: ArrayLike,
+def peak_nodes(h: ArrayLike, v0: ArrayLike, v1: ArrayLike, v: ArrayLike, a: ArrayLike, j: ArrayLike, *,
                roots: FloatArray | None = None) -> FloatArray:
     """Candidate peaks (…, M) for fixed-duration searches, sorted (inf-padded).
 
@@ -283,7 +283,7 @@ class DurationTable:
     single: FloatArray
 
 
-def duration_table(h: ArrayLike, v0: ArrayLike, v1: ArrayLike, v: ArrayLike, a: ArrayLike, j: ArrayLike,
+def duration_table(h: ArrayLike, v0: ArrayLike, v1: ArrayLike, v: ArrayLike, a: ArrayLike, j: ArrayLike, *,
                    nodes: FloatArray | None = None) -> DurationTable:
     """The :class:`DurationTable` of each problem (arrays broadcast together)."""
     h, v0, v1, v, a, j = np.broadcast_arrays(*(np.asarray(x, dtype=np.float64) for x in (h, v0, v1, v, a, j)))
@@ -297,7 +297,7 @@ def duration_table(h: ArrayLike, v0: ArrayLike, v1: ArrayLike, v: ArrayLike, a: 
 
 
 def achievable_duration(h: ArrayLike, v0: ArrayLike, v1: ArrayLike, v: ArrayLike, a: ArrayLike, j: ArrayLike,
-                        t_min: ArrayLike, nodes: FloatArray | None = None,
+                        t_min: ArrayLike, *, nodes: FloatArray | None = None,
                         table: DurationTable | None = None) -> FloatArray:
     """Smallest duration ``≥ t_min`` that a peak-velocity profile can last exactly.
 
@@ -307,7 +307,7 @@ def achievable_duration(h: ArrayLike, v0: ArrayLike, v1: ArrayLike, v: ArrayLike
     passed to reuse them across calls.
     """
     if table is None:
-        table = duration_table(h, v0, v1, v, a, j, nodes)
+        table = duration_table(h, v0, v1, v, a, j, nodes=nodes)
     return achievable_in(table, t_min)
 
 
@@ -323,7 +323,7 @@ def achievable_in(table: DurationTable, t_min: ArrayLike) -> FloatArray:
 
 
 def solve_fixed_duration(h: ArrayLike, v0: ArrayLike, v1: ArrayLike, v: ArrayLike, a: ArrayLike, j: ArrayLike,
-                         duration: ArrayLike, nodes: FloatArray | None = None) -> ProfileShape:
+                         duration: ArrayLike, *, nodes: FloatArray | None = None) -> ProfileShape:
     """A peak-velocity profile lasting exactly ``duration`` (≥ the time-optimal one).
 
     Picks, among the profiles of that duration, the one with the largest peak (the least
