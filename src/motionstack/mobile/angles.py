@@ -21,7 +21,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..spatial.angles import angle_difference, wrap_angle
+from ..spatial import angle_difference, wrap_angle
 from ..validation import FloatArray, as_float_array
 
 __all__ = ["wrap_angle", "angle_difference", "unwrap_from", "se2_integrate", "se2_difference"]
