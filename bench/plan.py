@@ -25,7 +25,7 @@ def ours(scene, runs: int, dense: float) -> dict:  # noqa: ANN001
     v = Problem(scene, seed=0, time_limit=1.0).validity
     rows = []
     for seed in range(runs):
-        r = plan(scene, "rrt-connect", seed=seed, time_limit=30.0)
+        r = plan(scene, planner="rrt-connect", seed=seed, time_limit=30.0)
         ok = r.status is PlanStatus.EXACT
         clip = max(0.0, -dense_min_distance(v, r.path, dense)) if ok else np.nan
         rows.append((ok, r.stats["search_time"], r.solve_time, r.stats.get("raw_length", np.nan), r.length, r.clearance, clip))

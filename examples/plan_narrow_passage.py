@@ -12,7 +12,7 @@ from motionstack.plan import PlanStatus, plan
 scene = load_scene(Path(__file__).parent / "scenes" / "narrow_passage.yaml")
 for planner in ("rrt-connect", "rrt", "grid"):
     options = {"resolution": 150} if planner == "grid" else {}
-    res = plan(scene, planner, seed=1, time_limit=10.0, **options)
+    res = plan(scene, planner=planner, seed=1, time_limit=10.0, **options)
     line = f"{planner:12s} {res.status.name:10s}"
     if res.status is PlanStatus.EXACT:
         line += f" length {res.length:.4f}  clearance {res.clearance:.2e}  waypoints {len(res.path)}"

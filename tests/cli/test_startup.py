@@ -127,10 +127,10 @@ def test_choice_lists_spelt_out_for_the_help_agree_with_the_library():
     from motionstack.joint import METHODS
     from motionstack.mobile import references
     from motionstack.mobile.models import MODEL_NAMES
-    from motionstack.plan import PLANNERS
+    from motionstack.plan import BUILTIN_PLANNERS, planner_names
 
     assert interpolate_command._METHODS == METHODS
-    assert plan_command._PLANNERS == PLANNERS
+    assert plan_command.BUILTIN_PLANNERS == planner_names()[: len(BUILTIN_PLANNERS)]   # the registry's own
     assert mobile_commands._MODEL_NAMES == MODEL_NAMES
     assert set(mobile_commands._CURVES) == set(references.REFERENCE_NAMES)
 

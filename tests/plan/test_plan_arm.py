@@ -7,10 +7,9 @@ from plan_scenes import SCENES
 
 from motionstack import JointLimits
 from motionstack.io import load_scene
-from motionstack.plan import PlanStatus, Problem, Scene, WBox, WSphere, plan
+from motionstack.plan import PlanStatus, Problem, Scene, WBox, WSphere, plan, pose_from_xyz_rpy
 from motionstack.plan.benchmark_scenes import ur5_scene
-from motionstack.plan.obstacles import pose_from_xyz_rpy
-from motionstack.robot import load
+from motionstack.robot import load_robot
 
 LIMIT_RTOL = 1e-9
 
@@ -22,7 +21,7 @@ def scene():
 
 def test_sphere_distance_matches_geometry():
     """A planar 2R arm (capsules r = 0.05 along its links) and a ball on the x axis."""
-    arm = load("planar2r")
+    arm = load_robot("planar2r")
     s = Scene.arm(arm, [WSphere([1.2, 0.0, 0.0], 0.1)], [0.0, 0.0], [0.5, 0.5], link_radius=0.05)
     v = Problem(s, seed=0, time_limit=1).validity
     d = v.distances(np.array([[0.0, 0.0]]))
@@ -48,12 +47,12 @@ def test_motion_bound_covers_real_displacement(scene):
 
 
 def test_ur5_planned_timed_and_verified(scene):
-    res = plan(scene, "rrt-connect", seed=1, time_limit=20.0)
+    res = plan(scene, planner="rrt-connect", seed=1, time_limit=20.0)
     assert res.status is PlanStatus.EXACT, res.reason
     assert res.clearance > 0.0
     robot = scene.robot
     lim = JointLimits(velocity=robot.limits.velocity, acceleration=robot.limits.acceleration, jerk=np.full(6, 100.0))
-    traj = res.to_trajectory(lim)
+    traj = res.to_trajectory(limits=lim)
     t = np.arange(0.0, traj.duration, 1e-3)
     s = traj.sample(t)
     assert np.all(np.abs(s.qd) <= lim.velocity * (1 + LIMIT_RTOL))
@@ -77,7 +76,7 @@ def test_ur5_scene_file_is_the_benchmark_scene(scene):
 
 
 def test_arm_in_collision_is_infeasible():
-    robot = load("ur5")
+    robot = load_robot("ur5")
     box = WBox(pose_from_xyz_rpy("box", [0.0, 0.0, 0.1]), [0.3, 0.3, 0.3])   # around the base and shoulder
     s = Scene.arm(robot, [box], np.zeros(6), np.full(6, 0.5), bounds=np.tile([-np.pi, np.pi], (6, 1)))
     res = plan(s, seed=0, time_limit=1.0)
@@ -99,7 +98,7 @@ def test_mesh_obstacle_distance(tmp_path):
     stl.write_text("\n".join(lines + ["endsolid cube"]) + "\n")
     from motionstack.plan import WMesh
 
-    s = Scene.arm(load("planar2r"), [WMesh(stl, pose_from_xyz_rpy("m", [1.2, 0.0, 0.0]))], [0.0, 0.0], [0.5, 0.5],
+    s = Scene.arm(load_robot("planar2r"), [WMesh(stl, pose_from_xyz_rpy("m", [1.2, 0.0, 0.0]))], [0.0, 0.0], [0.5, 0.5],
                   link_radius=0.05)
     d = Problem(s, seed=0, time_limit=1).validity.distances(np.array([[0.0, 0.0]]))
     assert d.min() == pytest.approx(0.30, abs=1e-9)

@@ -55,7 +55,7 @@ def test_certified_edge_is_conservative_and_exact_on_a_box():
 @pytest.mark.parametrize("planner", ["rrt-connect", "rrt"])
 def test_narrow_passage_solved(narrow, planner):
     for seed in range(3):
-        res = plan(narrow, planner, seed=seed, time_limit=10.0)
+        res = plan(narrow, planner=planner, seed=seed, time_limit=10.0)
         assert res.status is PlanStatus.EXACT, res.reason
         path = res.unwrap()
         np.testing.assert_allclose(path[0], narrow.start)
@@ -79,7 +79,7 @@ def test_compiled_rrt_connect_equals_python_reference(narrow):
 
 @pytest.mark.parametrize("planner", ["rrt-connect", "rrt", "prm", "lazy-prm", "grid"])
 def test_infeasible_never_returns_a_path(closed, planner):
-    res = plan(closed, planner, seed=0, time_limit=0.3)
+    res = plan(closed, planner=planner, seed=0, time_limit=0.3)
     assert res.status in (PlanStatus.INFEASIBLE, PlanStatus.TIMEOUT)
     assert res.path is None
     with pytest.raises(PlanningFailed, match=res.status.name):
@@ -87,7 +87,7 @@ def test_infeasible_never_returns_a_path(closed, planner):
 
 
 def test_grid_reports_infeasible_when_disconnected(closed):
-    res = plan(closed, "grid", time_limit=5.0)
+    res = plan(closed, planner="grid", time_limit=5.0)
     assert res.status is PlanStatus.INFEASIBLE and "not connected" in res.reason
 
 
@@ -103,7 +103,7 @@ def test_start_in_collision_is_infeasible():
                                              ("rrt-connect", {"compiled": False})])
 def test_every_planner_returns_a_certified_path(planner, options):
     s = Scene.cspace([[0, 1], [0, 1]], [CBox([0.45, 0.0], [0.55, 0.7]), CBall([0.3, 0.8], 0.08)], [0.1, 0.2], [0.9, 0.2])
-    res = plan(s, planner, seed=2, time_limit=10.0, **options)
+    res = plan(s, planner=planner, seed=2, time_limit=10.0, **options)
     assert res.status is PlanStatus.EXACT, res.reason
     assert res.clearance > 0.0
     assert dense_clearance(s, res.path, DENSE) >= res.clearance - 1e-12
@@ -113,7 +113,7 @@ def test_every_planner_returns_a_certified_path(planner, options):
 def test_rrt_star_shortens_toward_the_optimum():
     """Around one box the shortest path has length |s→corner| + |corner→g|; RRT* gets within 5 %."""
     s = Scene.cspace([[0, 1], [0, 1]], [CBox([0.45, 0.0], [0.55, 0.7])], [0.1, 0.2], [0.9, 0.2])
-    res = plan(s, "rrtstar", seed=1, time_limit=10.0, max_nodes=600, simplify=False)
+    res = plan(s, planner="rrtstar", seed=1, time_limit=10.0, max_nodes=600, simplify=False)
     best = 2 * np.hypot(0.35, 0.5) + 0.1
     assert best - 1e-9 <= res.length <= 1.05 * best + 0.05
 
@@ -122,7 +122,7 @@ def test_potential_escapes_a_constructed_local_minimum():
     """A cup open away from the goal traps pure descent; the random walks get out."""
     cup = [CBox([0.55, 0.3], [0.6, 0.7]), CBox([0.35, 0.3], [0.6, 0.35]), CBox([0.35, 0.65], [0.6, 0.7])]
     s = Scene.cspace([[0, 1], [0, 1]], cup, [0.5, 0.5], [0.9, 0.5])
-    res = plan(s, "potential", seed=0, time_limit=20.0, walk=30)
+    res = plan(s, planner="potential", seed=0, time_limit=20.0, walk=30)
     assert res.status is PlanStatus.EXACT, res.reason
     assert res.stats["escapes"] >= 1
     assert dense_clearance(s, res.path, DENSE) >= res.clearance - 1e-12 > -1e-12
@@ -130,7 +130,7 @@ def test_potential_escapes_a_constructed_local_minimum():
 
 def test_grid_planner_on_the_001_map():
     s = load_scene(SCENES / "grid_001.yaml")
-    res = plan(s, "grid", resolution=70, time_limit=20.0)
+    res = plan(s, planner="grid", resolution=70, time_limit=20.0)
     assert res.status is PlanStatus.EXACT, res.reason
     assert res.stats["midpoints"] >= 2
     assert res.clearance > 0 and dense_clearance(s, res.path, 1e-3) >= res.clearance - 1e-12
@@ -180,6 +180,6 @@ def test_smoothing_stays_certified(narrow):
 
 def test_grid_planner_through_the_narrow_passage(narrow):
     """Regression: with ties at the threshold the start/end clusters must still hold the midpoint."""
-    res = plan(narrow, "grid", resolution=150, time_limit=20.0)
+    res = plan(narrow, planner="grid", resolution=150, time_limit=20.0)
     assert res.status is PlanStatus.EXACT, res.reason
     assert dense_clearance(narrow, res.path, DENSE) >= res.clearance - 1e-12 > -1e-12

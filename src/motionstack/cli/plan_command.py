@@ -32,6 +32,7 @@ from typing import TYPE_CHECKING, Annotated, Any
 import typer
 
 from ..errors import InvalidInput
+from ..plan import BUILTIN_PLANNERS
 from .app import commands as new_commands
 from .motion_outputs import (
     AnimateFramesOpt,
@@ -63,13 +64,14 @@ if TYPE_CHECKING:
 
 # numpy and the planning modules (plan: numba kernels, coal; io) are imported inside the
 # functions that use them: start-up cost (`motionstack CMD --help` does not wait for them).
+# The `--planner` choices are the library's own (motionstack.plan.BUILTIN_PLANNERS, the
+# `PlannerName` Literal of the registry's built-in planners); `plan()` checks the value
+# against the registry and lists the registered planners for a misspelt one.
 
 __all__ = ["plan_command"]
 
 commands = new_commands()
 
-#: `motionstack.plan.PLANNERS`, spelt out for the help (tests/cli/test_startup.py checks they agree).
-_PLANNERS = ("rrt-connect", "rrt", "rrtstar", "prm", "lazy-prm", "potential", "grid")
 
 
 def _units(scene: Scene) -> list[str]:
@@ -81,7 +83,7 @@ def _units(scene: Scene) -> list[str]:
 def _write_waypoints(path: Path, waypoints: np.ndarray, scene: Scene) -> None:
     import numpy as np
 
-    from ..io.atomic import atomic_write_text
+    from ..io import atomic_write_text
 
     header = ",".join(f"q{j + 1} [{u}]" for j, u in enumerate(_units(scene)))
     buf = io.StringIO()
@@ -130,7 +132,7 @@ def _obstacles(scene: Scene) -> tuple[np.ndarray | None, np.ndarray | None]:
     """
     import numpy as np
 
-    from ..plan.obstacles import WBox, WCylinder, WSphere
+    from ..plan import WBox, WCylinder, WSphere
 
     boxes, spheres = [], []
     for ob in scene.obstacles:
@@ -162,7 +164,7 @@ def _timing_units(scene: Scene, deg: bool, mm: bool) -> dict[str, Any]:
 @commands.command("plan")
 def plan_command(
     scene_file: Annotated[Path, typer.Argument(help="scene YAML (C-space boxes/polygons, or robot + obstacles)")],
-    planner: Annotated[str, typer.Option("--planner", help=" | ".join(_PLANNERS) + " | ompl:NAME")] = "rrt-connect",
+    planner: Annotated[str, typer.Option("--planner", help=" | ".join(BUILTIN_PLANNERS) + " | ompl:NAME")] = "rrt-connect",
     seed: Annotated[int, typer.Option("--seed", help="random seed (same seed, same path)")] = 0,
     time_limit: Annotated[float, typer.Option("--time-limit", help="search budget, s")] = 5.0,
     smoothing: Annotated[int, typer.Option("--smooth", help="rounds of certified corner cutting")] = 0,
@@ -202,7 +204,7 @@ def plan_command(
     if timed and not scene.is_arm:
         raise InvalidInput(f"`{timed[0]}` times the path on a robot; scene {scene.name!r} is a C-space scene "
                            "(no robot, no units) — write its path with `--waypoints-out FILE.csv`")
-    res = plan(scene, planner, seed=seed, time_limit=time_limit, simplify=not no_shortcut, smoothing=smoothing)
+    res = plan(scene, planner=planner, seed=seed, time_limit=time_limit, simplify=not no_shortcut, smoothing=smoothing)
     wanted = [o for o, p in (("--waypoints-out", waypoints_out), *zip(timed, timed, strict=True)) if p is not None]
     if wanted and res.path is None:
         raise InvalidInput(f"`{wanted[0]}`: no path to write ({res.status.name}: {res.reason})")

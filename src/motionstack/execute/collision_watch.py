@@ -33,10 +33,10 @@ from typing import Any
 import numpy as np
 
 from ..errors import InvalidInput, ProgramError
-from ..io.scene_file import load_scene, scene_from_data
+from ..io import load_scene, scene_from_data
 from ..io.yaml_loader import read_yaml_file
 from ..plan import Scene, make_checker
-from ..program.instructions import SourceRef
+from ..program import SourceRef
 from ..robot import Robot
 from ..validation import FloatArray
 from .timeline import Segment, TimelineSamples
@@ -56,7 +56,7 @@ def _same_robot(a: Robot, b: Robot) -> bool:
     return a.name == b.name and tuple(a.joint_names) == tuple(b.joint_names)
 
 
-def read_run_scene(path: str | os.PathLike[str], robot: Robot, *, robot_name: str | None = None,
+def read_run_scene(robot: Robot, path: str | os.PathLike[str], *, robot_name: str | None = None,
                    urdf: str | os.PathLike[str] | None = None, tip: str | None = None) -> Scene:
     """The scene file ``path`` for a run on ``robot`` (see :func:`motionstack.io.load_scene`).
 
@@ -109,11 +109,11 @@ class CollisionWatch:
 
     Parameters
     ----------
+    robot : Robot
+        The run's robot.
     scene : Scene or path-like
         An arm scene for ``robot`` (the same model) or a C-space scene with ``robot.dof``
         coordinates; a path is read with :func:`motionstack.io.load_scene`.
-    robot : Robot
-        The run's robot.
 
     Raises
     ------
@@ -121,7 +121,7 @@ class CollisionWatch:
         Not a scene, a scene for another robot, or a C-space scene of another dimension.
     """
 
-    def __init__(self, scene: Any, robot: Robot) -> None:
+    def __init__(self, robot: Robot, scene: Any) -> None:
         if isinstance(scene, str | os.PathLike):
             scene = load_scene(scene)
         if not isinstance(scene, Scene):
@@ -141,7 +141,9 @@ class CollisionWatch:
         self.margin = float(scene.margin)
         self.checked = 0   # samples decided
         self.queries = 0   # configurations whose distances were computed
-        self._bound = getattr(self.checker, "motion_bound", None) if scene.is_arm else None
+        # arm scenes: certify the samples between anchors with the checker's motion bound
+        # (motionstack.plan.Checker); a C-space point's exact distance is cheaper than that
+        self._bound = self.checker.motion_bound if scene.is_arm else None
 
     def __repr__(self) -> str:
         return (f"CollisionWatch({self.scene.name!r}, {len(self.scene.obstacles)} obstacle(s), "
@@ -195,7 +197,7 @@ class CollisionWatch:
             if d[b] < best[0]:
                 best = (float(d[b]), b, k)
         dist, b, k = best
-        names = getattr(self.checker, "body_names", None)
+        names = self.checker.body_names
         body = f"robot body {names[b]!r}" if self.scene.is_arm and names else "the configuration"
         unit = "m" if self.scene.is_arm else "(joint units)"
         if self.scene.is_arm:

@@ -17,6 +17,10 @@ points of *b* from the axis of joint *i* over every configuration (the chain's l
 lengths from joint *i* to *b*'s frame, plus *b*'s bounding-sphere offset and radius, by
 the triangle inequality; 1 for a prismatic joint *i*), and 0 for joints *b* does not ride
 on. This is a Lipschitz bound of the body's position in q.
+
+:class:`ArmChecker` implements :class:`motionstack.plan.Checker`: coal's distances are
+exact (``distance_bound = "exact"``) and there is no compiled kernel (``kernel = None``:
+coal has no batch query, one C++ call per configuration).
 """
 
 from __future__ import annotations
@@ -26,6 +30,7 @@ import pinocchio as pin
 
 from ..errors import InvalidInput
 from ..validation import FloatArray
+from .checker import CompiledKernel, DistanceBound
 from .cspace_checker import DISTANCE_CAP
 from .obstacles import WBox, WCylinder, WMesh, WSphere
 
@@ -65,7 +70,10 @@ def _obstacle_geometry(ob):  # noqa: ANN001, ANN202
 
 
 class ArmChecker:
-    """Signed distances from the bodies of an arm to the obstacles of an arm scene."""
+    """Signed distances from the bodies of an arm to the obstacles of an arm scene (exact, coal)."""
+
+    distance_bound: DistanceBound = "exact"
+    kernel: CompiledKernel | None = None
 
     def __init__(self, scene) -> None:  # noqa: ANN001
         robot = scene.robot

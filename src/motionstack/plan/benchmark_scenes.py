@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..robot import load
+from ..robot import load_robot
 from .cspace_checker import CSpaceChecker
 from .motion import Validity
 from .obstacles import CBox, WBox, WSphere, pose_from_xyz_rpy
@@ -27,7 +27,7 @@ def narrow_passage_scene() -> Scene:
     return Scene.cspace([[0, 1], [0, 1]], walls, [0.1, 0.5], [0.9, 0.5], name="narrow_passage")
 
 
-def hypercube_scene(seed: int = 0, *, count: int = 20, dof: int = 7) -> Scene:
+def hypercube_scene(*, seed: int = 0, count: int = 20, dof: int = 7) -> Scene:
     """Benchmark (b): ``count`` boxes (half-widths 0.08–0.2) centred within 0.15 of the diagonal."""
     rng = np.random.default_rng(seed)
     start, goal = np.full(dof, 0.05), np.full(dof, 0.95)
@@ -47,5 +47,5 @@ def ur5_scene() -> Scene:
                  WSphere([0.0, 0.6, 0.6], 0.1)]
     start = [0.9, -1.3, 1.6, -1.9, -1.57, 0.0]
     goal = [-0.9, -1.3, 1.6, -1.9, -1.57, 0.0]
-    return Scene.arm(load("ur5"), obstacles, start, goal, bounds=np.tile([-np.pi, np.pi], (6, 1)),
+    return Scene.arm(load_robot("ur5"), obstacles, start, goal, bounds=np.tile([-np.pi, np.pi], (6, 1)),
                      link_radius=0.04, name="ur5_boxes")

@@ -3,6 +3,10 @@
 The robot is a point ``q``; the distance from ``q`` to an obstacle is Euclidean in joint
 units, negative inside (minus the depth). Everything is vectorised over the N query
 configurations and the obstacles (no Python loop over samples).
+
+:class:`CSpaceChecker` implements :class:`motionstack.plan.Checker`: its distances are
+exact (``distance_bound = "exact"``) and it offers the compiled point-robot kernel
+(:class:`~motionstack.plan.point_kernel.PointKernel`).
 """
 
 from __future__ import annotations
@@ -10,7 +14,9 @@ from __future__ import annotations
 import numpy as np
 
 from ..validation import FloatArray
+from .checker import CompiledKernel, DistanceBound
 from .obstacles import CBall, CBox, CPolygon
+from .point_kernel import PointKernel
 
 __all__ = ["DISTANCE_CAP", "CSpaceChecker", "box_distances", "polygon_distances"]
 
@@ -77,11 +83,13 @@ class CSpaceChecker:
 
     One "body" (the point): :meth:`distances` has shape (N, 1) and
     :meth:`motion_bound` of a step ``dq`` is ``|dq|`` — the C-space distance, which bounds
-    how far the point can move along a straight edge.
+    how far the point can move along a straight edge. The distances are exact, and the
+    checker offers the compiled point-robot kernel (:attr:`kernel`).
     """
 
     n_bodies = 1
     body_names = ("point",)
+    distance_bound: DistanceBound = "exact"
 
     def __init__(self, obstacles: tuple, dof: int) -> None:
         self.dof = dof
@@ -100,12 +108,10 @@ class CSpaceChecker:
             self.poly_a = self.poly_b = np.zeros((0, 2))
             self.poly_starts = np.zeros(0, dtype=np.intp)
         self.obstacle_count = len(obstacles)
-
-    def kernel_arrays(self) -> tuple[np.ndarray, ...]:
-        """The obstacle arrays in the layout of :func:`._kernels.point_distance`."""
         ends = np.append(self.poly_starts[1:], self.poly_a.shape[0]).astype(np.intp) if self.poly_starts.size \
             else np.zeros(0, dtype=np.intp)
-        return tuple(np.ascontiguousarray(x) for x in (
+        #: The compiled point-robot kernel over these obstacles (:class:`motionstack.plan.CompiledKernel`).
+        self.kernel: CompiledKernel | None = PointKernel((
             self.box_lower, self.box_upper, self.ball_center, self.ball_radius, self.poly_a, self.poly_b,
             self.poly_starts.astype(np.intp), ends))
 

@@ -11,6 +11,13 @@ that is not free, or a sub-edge shorter than :data:`MIN_STEP` that still cannot 
 certified, makes the edge invalid; so does an edge that would need more than
 :data:`MAX_EVALUATIONS` evaluations (the bisection tree of an edge that grazes an
 obstacle grows without bound). Samples alone never make an edge valid.
+
+The argument holds for any lower bound of the distance as well as for the distance
+itself, so a checker that declares ``distance_bound = "lower_bound"``
+(:class:`motionstack.plan.Checker`) certifies edges the same way; only a verdict of
+*not free* means less with it — not certified, rather than in contact
+(:attr:`Validity.exact`). A checker's compiled kernel, when it offers one, runs the same
+bisection (:meth:`motionstack.plan.CompiledKernel.certify`).
 """
 
 from __future__ import annotations
@@ -19,8 +26,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..errors import InvalidInput
 from ..validation import FloatArray
-from ._kernels import certify_many
+from .checker import Checker, CompiledKernel, validate_checker
 
 __all__ = ["MAX_EVALUATIONS", "MIN_STEP", "EdgeCheck", "Validity", "dense_min_distance"]
 
@@ -45,39 +53,52 @@ class Validity:
 
     Parameters
     ----------
-    checker : CSpaceChecker or ArmChecker
-        ``distances(Q) -> (N, bodies)`` and ``motion_bound(dQ) -> (N, bodies)``.
+    checker : Checker
+        Any :class:`motionstack.plan.Checker`: ``distances(Q) -> (N, bodies)``,
+        ``motion_bound(dQ) -> (N, bodies)``, its ``distance_bound`` and its ``kernel``.
     lower, upper : ndarray, shape (dof,)
         C-space bounds; configurations outside are invalid.
     margin : float
         Required clearance (joint units or m).
     compiled : bool, optional
-        Use the numba point-robot kernels (default: whenever the checker offers them,
-        i.e. C-space scenes); False forces the numpy reference path.
+        Use the checker's compiled kernel (default: whenever it offers one, i.e.
+        ``checker.kernel is not None``); False forces the numpy reference path.
+
+    Raises
+    ------
+    InvalidInput
+        ``checker`` does not implement the protocol, or ``compiled=True`` for a checker
+        without a kernel.
     """
 
-    def __init__(self, checker, lower: FloatArray, upper: FloatArray, margin: float = 0.0,  # noqa: ANN001
-                 *, compiled: bool | None = None) -> None:
-        self.checker = checker
+    def __init__(self, checker: Checker, lower: FloatArray, upper: FloatArray, *, margin: float = 0.0,
+                 compiled: bool | None = None) -> None:
+        self.checker = validate_checker(checker)
         self.lower = np.asarray(lower, dtype=float)
         self.upper = np.asarray(upper, dtype=float)
         self.margin = float(margin)
         self.dof = self.lower.shape[0]
         self.state_checks = 0
         self.edge_checks = 0
-        # C-space scenes: the compiled point-robot kernels (same results as the numpy path)
-        can = hasattr(checker, "kernel_arrays")
-        self._geo = checker.kernel_arrays() if can and compiled is not False else None
-        self.compiled = self._geo is not None
+        if compiled and checker.kernel is None:
+            raise InvalidInput(f"`compiled=True` needs a checker with a compiled kernel; {type(checker).__name__} "
+                               "offers none (`kernel` is None) — leave `compiled` unset")
+        #: The compiled kernel in use (the checker's, unless ``compiled=False``), or None.
+        self.kernel: CompiledKernel | None = None if compiled is False else checker.kernel
+        self.compiled = self.kernel is not None
+
+    @property
+    def exact(self) -> bool:
+        """Whether the checker's distances are exact (else a certified lower bound): a
+        configuration within the margin is then in contact, not only uncertified."""
+        return self.checker.distance_bound == "exact"
 
     def distances(self, Q: FloatArray) -> FloatArray:
         """Per-body signed distances of configurations Q (N, dof): (N, bodies)."""
         Q = np.atleast_2d(Q)
         self.state_checks += Q.shape[0]
-        if self.compiled and Q.shape[0] <= 64:
-            from ._kernels import distances_many
-
-            return distances_many(np.ascontiguousarray(Q, dtype=float), self._geo)[:, None]
+        if self.kernel is not None and Q.shape[0] <= 64:
+            return self.kernel.distances(Q)
         return self.checker.distances(Q)
 
     def clearance(self, Q: FloatArray) -> FloatArray:
@@ -91,17 +112,17 @@ class Validity:
         """Whether each configuration is free (inside the bounds, clearance > margin)."""
         return self.clearance(Q) > self.margin
 
-    def edge(self, qa: FloatArray, qb: FloatArray, da: FloatArray | None = None,
+    def edge(self, qa: FloatArray, qb: FloatArray, *, da: FloatArray | None = None,
              db: FloatArray | None = None) -> EdgeCheck:
         """Certify the straight edge qa → qb (see module docstring).
 
         ``da``, ``db`` are the per-body distances at the ends (computed when None).
         """
         return self.edges(np.atleast_2d(qa), np.atleast_2d(qb),
-                          None if da is None else np.atleast_2d(da),
-                          None if db is None else np.atleast_2d(db))[0]
+                          DA=None if da is None else np.atleast_2d(da),
+                          DB=None if db is None else np.atleast_2d(db))[0]
 
-    def edges(self, QA: FloatArray, QB: FloatArray, DA: FloatArray | None = None,
+    def edges(self, QA: FloatArray, QB: FloatArray, *, DA: FloatArray | None = None,
               DB: FloatArray | None = None) -> list[EdgeCheck]:
         """Certify M edges at once; returns one :class:`EdgeCheck` per edge."""
         M = QA.shape[0]
@@ -164,10 +185,7 @@ class Validity:
         if DB is None:
             DB = self.distances(QB)
             extra += 1
-        QA = np.ascontiguousarray(QA, dtype=float)
-        QB = np.ascontiguousarray(QB, dtype=float)
-        free, clear, evals = certify_many(QA, QB, np.ascontiguousarray(DA[:, 0]), np.ascontiguousarray(DB[:, 0]),
-                                          self.margin, self._geo)
+        free, clear, evals = self.kernel.certify(QA, QB, DA, DB, self.margin)
         self.state_checks += int(evals.sum())
         return [EdgeCheck(bool(f), float(c), int(e) + extra) for f, c, e in zip(free, clear, evals, strict=True)]
 

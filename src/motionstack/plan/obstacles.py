@@ -40,8 +40,12 @@ def _frozen(a: FloatArray) -> FloatArray:
     return a
 
 
-def pose_from_xyz_rpy(name: str, xyz: ArrayLike, rpy: ArrayLike | None = None) -> FloatArray:
-    """A 4×4 pose from a position (m) and roll-pitch-yaw (rad, URDF: R = Rz(y)·Ry(p)·Rx(r))."""
+def pose_from_xyz_rpy(name: str, xyz: ArrayLike, *, rpy: ArrayLike | None = None) -> FloatArray:
+    """A 4×4 pose from a position (m) and roll-pitch-yaw (rad, URDF: R = Rz(y)·Ry(p)·Rx(r)).
+
+    ``name`` is the obstacle's name in messages (``box.center``, ``box.rpy``); no ``rpy``:
+    no rotation.
+    """
     T = np.eye(4)
     T[:3, 3] = as_vector(f"{name}.center", xyz, size=3)
     if rpy is not None:

@@ -1,4 +1,4 @@
-"""Optional OMPL backend: ``plan(scene, "ompl:RRTConnect")`` and friends.
+"""Optional OMPL backend: ``plan(scene, planner="ompl:RRTConnect")`` and friends.
 
 OMPL's geometric planners (``pip install ompl``, the official Python bindings) search a
 ``RealVectorStateSpace`` over the scene bounds; state validity and — unlike OMPL's own

@@ -9,56 +9,46 @@ from typing import Any
 import numpy as np
 
 from ..errors import InvalidInput
-from ._kernels import warm_up
-from .problem import Problem
+from .checker import Checker, validate_checker
+from .problem import Problem, make_checker
+from .registry import planner_spec
 from .result import PlanResult, PlanStatus
 from .scene import Scene
-from .shortcut import path_length, shortcut, smooth
+from .shortening import path_length, shortcut, smooth
 from .tree import Outcome
 
-__all__ = ["PLANNERS", "plan"]
-
-#: Planner names accepted by :func:`plan` (plus ``"ompl:NAME"`` when OMPL is installed).
-PLANNERS: tuple[str, ...] = ("rrt-connect", "rrt", "rrtstar", "prm", "lazy-prm", "potential", "grid")
+__all__ = ["plan"]
 
 
-_ENGINES: dict[str, tuple[str, str]] = {
-    "rrt-connect": ("rrt", "rrt_connect"), "rrt": ("rrt", "rrt"), "rrtstar": ("rrt", "rrt_star"),
-    "prm": ("prm", "prm"), "lazy-prm": ("prm", "lazy_prm"), "potential": ("potential", "potential_field"),
-    "grid": ("grid", "grid_planner"),
-}
-
-
-def _engine(name: str) -> Callable[..., Outcome]:
-    import importlib
-
-    module, function = _ENGINES[name]
-    return getattr(importlib.import_module(f"{__package__}.{module}"), function)
-
-
-def plan(scene: Scene, planner: str = "rrt-connect", *, seed: int = 0, time_limit: float = 5.0,
-         simplify: bool = True, smoothing: int = 0, **options: Any) -> PlanResult:
+def plan(scene: Scene, *, planner: str = "rrt-connect", seed: int = 0, time_limit: float = 5.0,
+         simplify: bool = True, smoothing: int = 0, checker: Checker | None = None, **options: Any) -> PlanResult:
     """Plan a certified collision-free path from ``scene.start`` to ``scene.goal``.
 
     Parameters
     ----------
     scene : Scene
     planner : str
-        ``rrt-connect`` (default), ``rrt``, ``rrtstar``, ``prm``, ``lazy-prm``,
-        ``potential``, ``grid``, or ``ompl:NAME`` (``ompl:RRTConnect``, ``ompl:RRTstar``…,
-        with the OMPL Python bindings installed; validity still certified here).
+        A registered planner (:data:`motionstack.plan.PLANNERS`): ``rrt-connect``
+        (default), ``rrt``, ``rrtstar``, ``prm``, ``lazy-prm``, ``potential``, ``grid``,
+        or one added with :func:`motionstack.plan.register_planner`; or ``ompl:NAME``
+        (``ompl:RRTConnect``, ``ompl:RRTstar``…, with the OMPL Python bindings installed;
+        validity still certified here).
     seed : int
         Seed of every random choice (sampling, shortcutting): same seed, same result.
     time_limit : float
         Wall-time budget, s, for the search (shortcutting uses what is left, at least a
         tenth of it).
     simplify : bool
-        Shortcut the raw path (certified partial shortcuts, :func:`.shortcut.shortcut`).
+        Shortcut the raw path (certified partial shortcuts, :func:`motionstack.plan.shortcut`).
     smoothing : int
         Rounds of certified corner cutting after shortcutting (0: none).
+    checker : Checker, optional
+        The collision checker (:class:`motionstack.plan.Checker`); default
+        :func:`motionstack.plan.make_checker` of the scene.
     **options
-        Planner options (``range``, ``goal_bias``, ``max_nodes``, ``samples``, ``k``,
-        ``resolution``, ``alpha``, ``beta``…; see each planner). Unknown ones raise.
+        The planner's declared options (``PLANNERS[planner].parameters``: ``range``,
+        ``goal_bias``, ``max_nodes``, ``samples``, ``k``, ``resolution``, ``alpha``…);
+        for ``ompl:NAME``, OMPL's parameters (``range=0.1`` calls ``setRange(0.1)``).
 
     Returns
     -------
@@ -69,7 +59,9 @@ def plan(scene: Scene, planner: str = "rrt-connect", *, seed: int = 0, time_limi
     Raises
     ------
     InvalidInput
-        Unknown planner or option, bad seed or time limit.
+        Unknown planner (the registered ones are listed) or option (the planner's
+        declared options and their defaults are listed), bad seed, time limit, smoothing
+        or checker.
 
     Examples
     --------
@@ -79,28 +71,21 @@ def plan(scene: Scene, planner: str = "rrt-connect", *, seed: int = 0, time_limi
     >>> res.status is PlanStatus.EXACT, res.clearance > 0
     (True, True)
     """
-    if not isinstance(planner, str):
-        raise InvalidInput(f"`planner` must be a string, got {planner!r}")
+    if isinstance(planner, str) and planner.startswith("ompl:"):
+        run: Callable[..., Outcome] = _ompl_run(planner[5:])   # OMPL checks its own parameters
+    else:
+        spec = planner_spec(planner)
+        spec.check_options(options)
+        run = spec.run
     if not isinstance(smoothing, int) or isinstance(smoothing, bool) or smoothing < 0:
         raise InvalidInput(f"`smoothing` must be an integer ≥ 0, got {smoothing!r}")
-    if isinstance(scene, Scene) and not scene.is_arm:
-        warm_up()                                 # kernel loading is not solve time
-    problem = Problem(scene, seed=seed, time_limit=time_limit)
-    if planner.startswith("ompl:"):
-        from .ompl_backend import ompl_planner
-
-        run: Callable[..., Outcome] = lambda p, **kw: ompl_planner(p, planner[5:], **kw)  # noqa: E731
-    else:
-        if planner not in _ENGINES:
-            raise InvalidInput(f"unknown `planner` {planner!r}; choose one of: {', '.join(PLANNERS)}, ompl:NAME")
-        run = _engine(planner)
-    try:
-        outcome = run(problem, **options)
-    except TypeError as exc:
-        if "unexpected keyword" in str(exc):
-            bad = str(exc).split("'")[1] if "'" in str(exc) else "?"
-            raise InvalidInput(f"planner {planner!r} has no option `{bad}`") from None
-        raise
+    if not isinstance(scene, Scene):
+        raise InvalidInput(f"`scene` must be a Scene, got {type(scene).__name__}")
+    checker = make_checker(scene) if checker is None else validate_checker(checker)
+    if checker.kernel is not None:
+        checker.kernel.warm_up()                  # kernel loading is not solve time
+    problem = Problem(scene, seed=seed, time_limit=time_limit, checker=checker)
+    outcome = run(problem, **options)
     stats = dict(outcome.stats)
     stats["search_time"] = problem.elapsed()
     path = outcome.path
@@ -116,7 +101,8 @@ def plan(scene: Scene, planner: str = "rrt-connect", *, seed: int = 0, time_limi
             path = smooth(v, path, rounds=smoothing)
         final = v.path(path)                    # re-certify the path that is returned
         if not final.free:                      # cannot happen for certified edges; never hand it out
-            return _result(problem, planner, PlanStatus.TIMEOUT, None, 0.0, "internal: the path failed re-certification", stats, outcome)
+            return _result(problem, planner, PlanStatus.TIMEOUT, None, 0.0,
+                           "internal: the path failed re-certification", stats, outcome)
         clearance = final.clearance
         length = path_length(path)
     stats["checks"] = v.state_checks
@@ -128,3 +114,12 @@ def _result(problem: Problem, planner: str, status: PlanStatus, path: np.ndarray
             reason: str, stats: dict, outcome: Outcome, length: float = 0.0) -> PlanResult:
     return PlanResult(status=status, path=path, clearance=float(clearance), length=float(length),
                       solve_time=problem.elapsed(), planner=planner, reason=reason, stats=stats, graph=outcome.graph)
+
+
+def _ompl_run(name: str) -> Callable[..., Outcome]:
+    from .ompl_backend import ompl_planner
+
+    def run(problem: Problem, **parameters: float) -> Outcome:
+        return ompl_planner(problem, name, **parameters)
+
+    return run

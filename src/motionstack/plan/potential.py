@@ -76,7 +76,7 @@ def potential_field(problem: Problem, *, step: float | None = None, k_att: float
             return Outcome(PlanStatus.TIMEOUT, None, f"the goal was not reached within {problem.time_limit:g} s "
                            f"({escapes} random-walk escapes)", _stats(problem, n_steps, len(visited)) | {"escapes": escapes})
         gap = float(np.linalg.norm(goal - q))
-        if gap <= step and v.edge(q, goal, d_q, ends[1]).free:
+        if gap <= step and v.edge(q, goal, da=d_q, db=ends[1]).free:
             visited.append(goal.copy())
             path = np.array(visited)
             stats = _stats(problem, n_steps, len(visited)) | {"escapes": escapes, "minima": len(minima)}
@@ -91,7 +91,7 @@ def potential_field(problem: Problem, *, step: float | None = None, k_att: float
             for _ in range(4):                 # shorten the step if its edge cannot be certified
                 q_new = np.clip(q - grad / g * length, problem.lower, problem.upper)
                 d_new = v.distances(q_new[None])[0]
-                if d_new.min() > v.margin and v.edge(q, q_new, d_q, d_new).free:
+                if d_new.min() > v.margin and v.edge(q, q_new, da=d_q, db=d_new).free:
                     q, d_q, moved = q_new, d_new, True
                     break
                 length *= 0.5
@@ -116,7 +116,7 @@ def potential_field(problem: Problem, *, step: float | None = None, k_att: float
             u = problem.rng.normal(size=dof)
             q_new = np.clip(q + u / np.linalg.norm(u) * step, problem.lower, problem.upper)
             d_new = v.distances(q_new[None])[0]
-            if d_new.min() > v.margin and v.edge(q, q_new, d_q, d_new).free:
+            if d_new.min() > v.margin and v.edge(q, q_new, da=d_q, db=d_new).free:
                 q, d_q = q_new, d_new
                 visited.append(q.copy())
                 taken += 1

@@ -97,7 +97,7 @@ def prm(problem: Problem, *, samples: int = 100, k: int = 10, max_nodes: int = 2
         rounds += 1
         pairs = road.candidates(new, k)
         if pairs.shape[0]:
-            checks = v.edges(road.q[pairs[:, 0]], road.q[pairs[:, 1]], road.d[pairs[:, 0]], road.d[pairs[:, 1]])
+            checks = v.edges(road.q[pairs[:, 0]], road.q[pairs[:, 1]], DA=road.d[pairs[:, 0]], DB=road.d[pairs[:, 1]])
             ok = np.array([c.free for c in checks])
             road.edges = np.vstack([road.edges, pairs[ok]])
         n = road.q.shape[0]
@@ -137,7 +137,7 @@ def lazy_prm(problem: Problem, *, samples: int = 100, k: int = 10, max_nodes: in
             unknown = where[status[where] == 0]
             if unknown.size:
                 e = candidate[unknown]
-                checks = v.edges(road.q[e[:, 0]], road.q[e[:, 1]], road.d[e[:, 0]], road.d[e[:, 1]])
+                checks = v.edges(road.q[e[:, 0]], road.q[e[:, 1]], DA=road.d[e[:, 0]], DB=road.d[e[:, 1]])
                 status[unknown] = np.where([c.free for c in checks], 1, -1)
             if np.all(status[where] == 1):
                 stats = _stats(problem, rounds, road.q.shape[0]) | {"roadmap_edges": int(candidate.shape[0])}

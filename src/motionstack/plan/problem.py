@@ -9,6 +9,7 @@ import numpy as np
 from ..errors import InvalidInput
 from ..validation import FloatArray
 from .arm_checker import ArmChecker
+from .checker import Checker, validate_checker
 from .cspace_checker import CSpaceChecker
 from .motion import Validity
 from .scene import Scene
@@ -16,8 +17,10 @@ from .scene import Scene
 __all__ = ["Problem", "SampleStream", "make_checker"]
 
 
-def make_checker(scene: Scene):  # noqa: ANN201
-    """The distance checker of a scene: exact C-space geometry, or coal for an arm."""
+def make_checker(scene: Scene) -> Checker:
+    """The :class:`~motionstack.plan.Checker` of a scene: exact C-space geometry with the
+    compiled point-robot kernel (:class:`~motionstack.plan.cspace_checker.CSpaceChecker`),
+    or coal for an arm (:class:`~motionstack.plan.arm_checker.ArmChecker`)."""
     if scene.is_arm:
         return ArmChecker(scene)
     return CSpaceChecker(scene.obstacles, scene.dof)
@@ -63,9 +66,13 @@ class SampleStream:
 
 
 class Problem:
-    """Scene + validity + seeded randomness + deadline for one planning run."""
+    """Scene + validity + seeded randomness + deadline for one planning run.
 
-    def __init__(self, scene: Scene, *, seed: int, time_limit: float, checker=None) -> None:  # noqa: ANN001
+    ``checker`` is any :class:`~motionstack.plan.Checker` for the scene (default:
+    :func:`make_checker`).
+    """
+
+    def __init__(self, scene: Scene, *, seed: int, time_limit: float, checker: Checker | None = None) -> None:
         if not isinstance(scene, Scene):
             raise InvalidInput(f"`scene` must be a Scene, got {type(scene).__name__}")
         if isinstance(seed, bool) or not isinstance(seed, int | np.integer) or seed < 0:
@@ -76,8 +83,11 @@ class Problem:
         self.dof = scene.dof
         self.lower = np.array(scene.lower)
         self.upper = np.array(scene.upper)
-        self.checker = make_checker(scene) if checker is None else checker
-        self.validity = Validity(self.checker, self.lower, self.upper, scene.margin)
+        self.checker = make_checker(scene) if checker is None else validate_checker(checker)
+        if self.checker.dof != self.dof:
+            raise InvalidInput(f"`checker` ({type(self.checker).__name__}) checks {self.checker.dof} coordinates, "
+                               f"scene {scene.name!r} has {self.dof}")
+        self.validity = Validity(self.checker, self.lower, self.upper, margin=scene.margin)
         self.rng = np.random.default_rng(int(seed))
         self.samples = SampleStream(self.rng, self.lower, self.upper)
         self.start = np.array(scene.start)

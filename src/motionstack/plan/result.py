@@ -3,14 +3,20 @@
 from __future__ import annotations
 
 import enum
+from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import Any
+from types import MappingProxyType
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from ..errors import PlanningFailed
 from ..validation import FloatArray
-from .path_timing import time_path
+from .path_timing import PlannedTrajectory, time_path
+
+if TYPE_CHECKING:
+    from ..limits import JointLimits
+    from ..robot import Robot
 
 __all__ = ["PlanResult", "PlanStatus"]
 
@@ -54,11 +60,12 @@ class PlanResult:
     planner : str
     reason : str
         Why the run ended (a sentence; always set).
-    stats : dict
-        ``checks`` (configurations evaluated), ``edges`` (edges certified), ``nodes``,
-        ``iterations``, ``raw_length`` (before shortcutting), ``raw_waypoints`` …
-    graph : tuple of ndarrays
-        ``(nodes (k, dof), edges (m, 2) node indices)`` of the tree/roadmap, for figures.
+    stats : Mapping
+        Read-only: ``checks`` (configurations evaluated), ``edges`` (edges certified),
+        ``nodes``, ``iterations``, ``raw_length`` (before shortcutting), ``raw_waypoints`` …
+    graph : tuple of ndarrays, or None
+        ``(nodes (k, dof), edges (m, 2) node indices)`` of the tree/roadmap, for figures
+        (read-only arrays).
     """
 
     status: PlanStatus
@@ -68,14 +75,21 @@ class PlanResult:
     solve_time: float
     planner: str
     reason: str
-    stats: dict[str, Any] = field(default_factory=dict)
+    stats: Mapping[str, Any] = field(default_factory=dict)
     graph: tuple[FloatArray, np.ndarray] | None = None
 
     def __post_init__(self) -> None:
         if self.path is not None:
-            p = np.array(self.path, dtype=float)
-            p.setflags(write=False)
-            object.__setattr__(self, "path", p)
+            object.__setattr__(self, "path", _read_only(self.path, float))
+        object.__setattr__(self, "stats", MappingProxyType(dict(self.stats)))
+        if self.graph is not None:
+            nodes, edges = self.graph
+            object.__setattr__(self, "graph", (_read_only(nodes, float), _read_only(edges, np.intp)))
+
+    def __reduce__(self) -> tuple:
+        # the read-only mapping does not pickle: rebuild from a plain dict (process pools, Ray)
+        return (PlanResult, (self.status, self.path, self.clearance, self.length, self.solve_time, self.planner,
+                             self.reason, dict(self.stats), self.graph))
 
     def __bool__(self) -> bool:
         raise TypeError("PlanResult has no truth value: test `res.status is PlanStatus.EXACT` or call `res.unwrap()`")
@@ -97,7 +111,7 @@ class PlanResult:
             raise PlanningFailed(f"{self.planner}: {self.status.name}: {self.reason}", result=self)
         return self.path
 
-    def to_trajectory(self, limits=None, robot=None):  # noqa: ANN001, ANN201
+    def to_trajectory(self, *, robot: Robot | None = None, limits: JointLimits | None = None) -> PlannedTrajectory:
         """A timed joint trajectory along the certified path (see :func:`.path_timing.time_path`).
 
         Each straight edge is one jerk-limited (double-S, or trapezoidal without jerk
@@ -107,9 +121,10 @@ class PlanResult:
 
         Parameters
         ----------
+        robot : Robot, optional
+            The robot whose limits time the path (when ``limits`` is not given).
         limits : JointLimits, optional
             Velocity and acceleration (jerk optional); default ``robot.limits``.
-        robot : Robot, optional
 
         Raises
         ------
@@ -138,3 +153,9 @@ class PlanResult:
         n = 0 if self.path is None else self.path.shape[0]
         return (f"PlanResult({self.status.name}, planner={self.planner!r}, waypoints={n}, length={self.length:.4g}, "
                 f"clearance={self.clearance:.4g}, solve_time={self.solve_time:.4g} s)")
+
+
+def _read_only(a: np.ndarray, dtype: type) -> np.ndarray:
+    out = np.array(a, dtype=dtype)
+    out.setflags(write=False)
+    return out

@@ -12,16 +12,18 @@ greedily connects the other to the new node, swapping roles each iteration. RRT*
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from ..errors import InvalidInput
 from ..validation import FloatArray
-from . import _kernels
-from .cspace_checker import CSpaceChecker
 from .problem import Problem
 from .result import PlanStatus
 from .tree import Outcome, Tree
+
+if TYPE_CHECKING:
+    from .checker import CompiledKernel
 
 __all__ = ["rrt", "rrt_connect", "rrt_star"]
 
@@ -35,8 +37,10 @@ def _endpoints(problem: Problem) -> tuple[FloatArray, FloatArray] | Outcome:
         c = float(d[k].min())
         if c <= v.margin:
             body = v.checker.body_names[int(np.argmin(d[k]))]
-            return Outcome(PlanStatus.INFEASIBLE, None,
-                           f"the {label} is not free (clearance {c:.4g} ≤ margin {v.margin:.4g}, body {body})",
+            # an exact distance within the margin is a contact; a lower bound only fails to certify
+            what = (f"is not free (clearance {c:.4g}" if v.exact else
+                    f"cannot be certified free (the checker's distance lower bound {c:.4g}")
+            return Outcome(PlanStatus.INFEASIBLE, None, f"the {label} {what} ≤ margin {v.margin:.4g}, body {body})",
                            {"checks": v.state_checks})
     return d[0], d[1]
 
@@ -54,7 +58,7 @@ def _extend(problem: Problem, tree: Tree, target: FloatArray, step: float) -> tu
     d_new = v.distances(q_new[None])[0]
     if d_new.min() <= v.margin:
         return _TRAPPED, -1
-    if not v.edge(tree.q[i], q_new, tree.d[i], d_new).free:
+    if not v.edge(tree.q[i], q_new, da=tree.d[i], db=d_new).free:
         return _TRAPPED, -1
     j = tree.add(q_new, d_new, i, tree.cost[i] + min(dist, step))
     return state, j
@@ -62,7 +66,7 @@ def _extend(problem: Problem, tree: Tree, target: FloatArray, step: float) -> tu
 
 def _straight_edge(problem: Problem, ends: tuple[FloatArray, FloatArray]) -> Outcome | None:
     """The straight start–goal path when its edge is free (free space is common), else None."""
-    if problem.validity.edge(problem.start, problem.goal, ends[0], ends[1]).free:
+    if problem.validity.edge(problem.start, problem.goal, da=ends[0], db=ends[1]).free:
         return Outcome(PlanStatus.EXACT, np.stack([problem.start, problem.goal]), "the straight edge is free",
                        _stats(problem, 0, 2))
     return None
@@ -85,9 +89,15 @@ def _graph(*trees: Tree) -> tuple[FloatArray, np.ndarray]:
 def rrt_connect(problem: Problem, *, range: float | None = None, compiled: bool | None = None) -> Outcome:  # noqa: A002
     """Bidirectional RRT with the greedy CONNECT heuristic (see module docstring).
 
-    ``compiled`` (default: for C-space scenes) runs the loop in the numba kernel
-    :func:`._kernels.rrt_connect_chunk`, which consumes the same samples and returns the
-    same path as this Python loop.
+    ``compiled`` (default: whenever the checker offers a compiled kernel,
+    :attr:`motionstack.plan.Checker.kernel` — C-space scenes) runs the loop in the
+    kernel's :meth:`~motionstack.plan.CompiledKernel.rrt_connect_chunk`, which consumes
+    the same samples and returns the same path as this Python loop.
+
+    Raises
+    ------
+    InvalidInput
+        ``compiled=True`` for a checker without a compiled kernel.
     """
     ends = _endpoints(problem)
     if isinstance(ends, Outcome):
@@ -96,12 +106,12 @@ def rrt_connect(problem: Problem, *, range: float | None = None, compiled: bool 
     straight = _straight_edge(problem, ends)
     if straight is not None:
         return straight
-    if compiled is None:
-        compiled = isinstance(problem.checker, CSpaceChecker)
-    if compiled:
-        if not isinstance(problem.checker, CSpaceChecker):
-            raise InvalidInput("`compiled=True` applies to C-space scenes only (arms use coal)")
-        return _rrt_connect_compiled(problem, ends, step)
+    kernel = problem.checker.kernel
+    if compiled and kernel is None:
+        raise InvalidInput(f"`compiled=True` needs a checker with a compiled kernel; {type(problem.checker).__name__} "
+                           "offers none (arm scenes use coal) — leave `compiled` unset")
+    if kernel is not None and compiled is not False:
+        return _rrt_connect_compiled(problem, kernel, ends, step)
     ta, tb = Tree(problem.start, ends[0]), Tree(problem.goal, ends[1])
     a_is_start = True
     it = 0
@@ -126,9 +136,9 @@ def rrt_connect(problem: Problem, *, range: float | None = None, compiled: bool 
                    _stats(problem, it, ta.n + tb.n), _graph(ta, tb))
 
 
-def _rrt_connect_compiled(problem: Problem, ends: tuple[FloatArray, FloatArray], step: float) -> Outcome:
+def _rrt_connect_compiled(problem: Problem, kernel: CompiledKernel, ends: tuple[FloatArray, FloatArray],
+                          step: float) -> Outcome:
     dof = problem.dof
-    geo = problem.checker.kernel_arrays()
     cap = 1024
     tq, td, tp = np.empty((2, cap, dof)), np.empty((2, cap)), np.full((2, cap), -1, dtype=np.intp)
     tq[0, 0], tq[1, 0] = problem.start, problem.goal
@@ -139,7 +149,7 @@ def _rrt_connect_compiled(problem: Problem, ends: tuple[FloatArray, FloatArray],
     v = problem.validity
     while not problem.expired():
         rows = problem.samples.pending()
-        code, a, j, k, used = _kernels.rrt_connect_chunk(tq, td, tp, n, a, rows, step, v.margin, geo, counters)
+        code, a, j, k, used = kernel.rrt_connect_chunk(tq, td, tp, n, a, rows, step, v.margin, counters)
         problem.samples.advance(used)
         it += used
         if code == 1:
@@ -187,7 +197,7 @@ def rrt(problem: Problem, *, range: float | None = None, goal_bias: float = 0.05
         gap = float(np.linalg.norm(problem.goal - tree.q[j]))
         if gap < 1e-12:
             return Outcome(PlanStatus.EXACT, tree.branch(j), "the tree reached the goal", _stats(problem, it, tree.n), _graph(tree))
-        if gap <= step and v.edge(tree.q[j], problem.goal, tree.d[j], ends[1]).free:
+        if gap <= step and v.edge(tree.q[j], problem.goal, da=tree.d[j], db=ends[1]).free:
             path = np.vstack([tree.branch(j), problem.goal])
             return Outcome(PlanStatus.EXACT, path, "the tree reached the goal", _stats(problem, it, tree.n + 1), _graph(tree))
     return _timeout(problem, tree, it, approximate)
@@ -245,7 +255,7 @@ def rrt_star(problem: Problem, *, range: float | None = None, goal_bias: float =
         parent = -1
         for o in order:                       # cheapest certified parent first
             k = int(near[o])
-            if v.edge(tree.q[k], q_new, tree.d[k], d_new).free:
+            if v.edge(tree.q[k], q_new, da=tree.d[k], db=d_new).free:
                 parent, plen = k, float(lengths[o])
                 break
         if parent < 0:
@@ -256,12 +266,12 @@ def rrt_star(problem: Problem, *, range: float | None = None, goal_bias: float =
             if k == parent:
                 continue
             new_cost = tree.cost[j] + float(lengths[o])
-            if new_cost + 1e-12 < tree.cost[k] and v.edge(q_new, tree.q[k], d_new, tree.d[k]).free:
+            if new_cost + 1e-12 < tree.cost[k] and v.edge(q_new, tree.q[k], da=d_new, db=tree.d[k]).free:
                 delta = tree.cost[k] - new_cost
                 tree.parent[k] = j
                 _lower_costs(tree, k, delta)
         gap = float(np.linalg.norm(problem.goal - q_new))
-        if gap <= step and v.edge(q_new, problem.goal, d_new, ends[1]).free:
+        if gap <= step and v.edge(q_new, problem.goal, da=d_new, db=ends[1]).free:
             goal_links[j] = gap
     stats = _stats(problem, it, tree.n)
     if goal_links:

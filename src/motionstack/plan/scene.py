@@ -43,7 +43,7 @@ def _frozen(a: FloatArray) -> FloatArray:
     return a
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(frozen=True, slots=True, kw_only=True, eq=False)
 class Scene:
     """A planning problem: C-space bounds, obstacles, start and goal (see module docstring).
 
