@@ -49,7 +49,7 @@ from ..plan.obstacles import (
 )
 from ..plan.scene import DEFAULT_LINK_RADIUS
 from ..quoting import short_repr
-from ..robot import MODEL_NAMES, Robot, load
+from ..robot import ROBOT_NAMES, Robot, load_robot
 from ..spatial import position_to_pose
 from .text_file import read_text_file
 from .yaml_loader import YamlDocument, load_yaml_document
@@ -131,9 +131,9 @@ def _build(data: Any, loc: _Locator, base_dir: Path) -> Scene:
         raise loc.fail(("urdf",), "give `robot` (a built-in name) or `urdf` (a file), not both")
     if "robot" in top:
         name = top["robot"]
-        if not isinstance(name, str) or name not in MODEL_NAMES:
-            raise loc.fail(("robot",), f"unknown robot {short_repr(name)}; built-in models: {', '.join(MODEL_NAMES)}")
-        robot = load(name)
+        if not isinstance(name, str) or name not in ROBOT_NAMES:
+            raise loc.fail(("robot",), f"unknown robot {short_repr(name)}; built-in models: {', '.join(ROBOT_NAMES)}")
+        robot = load_robot(name)
     elif "urdf" in top:
         if not isinstance(top["urdf"], str):
             raise loc.fail(("urdf",), f"must be a file name, got {short_repr(top['urdf'])}")
@@ -205,21 +205,21 @@ def _obstacle(loc: _Locator, k: int, item: Any, arm: bool, base_dir: Path) -> An
             return CPolygon(_numbers(loc, path, spec, ndim=2))
         if kind == "box":
             m = _mapping(loc, path, spec, ("center", "size", "rpy"), ("center", "size"))
-            return WBox(pose_from_xyz_rpy("box", _numbers(loc, path + ("center",), m["center"], 3), m.get("rpy")),
+            return WBox(pose_from_xyz_rpy("box", _numbers(loc, path + ("center",), m["center"], 3), rpy=m.get("rpy")),
                         _numbers(loc, path + ("size",), m["size"], 3))
         if kind == "sphere":
             m = _mapping(loc, path, spec, ("center", "radius"), ("center", "radius"))
             return WSphere(_numbers(loc, path + ("center",), m["center"], 3), m["radius"])
         if kind == "cylinder":
             m = _mapping(loc, path, spec, ("center", "radius", "length", "rpy"), ("center", "radius", "length"))
-            return WCylinder(pose_from_xyz_rpy("cylinder", _numbers(loc, path + ("center",), m["center"], 3), m.get("rpy")),
+            return WCylinder(pose_from_xyz_rpy("cylinder", _numbers(loc, path + ("center",), m["center"], 3), rpy=m.get("rpy")),
                              m["radius"], m["length"])
         m = _mapping(loc, path, spec, ("file", "pose", "scale"), ("file",))
         if not isinstance(m["file"], str):
             raise loc.fail(path + ("file",), f"must be a file name, got {short_repr(m['file'])}")
         pose = _numbers(loc, path + ("pose",), m.get("pose", [0, 0, 0, 0, 0, 0]), 6)
         scale = _numbers(loc, path + ("scale",), m.get("scale", [1, 1, 1]), 3)
-        return WMesh(base_dir / m["file"], pose_from_xyz_rpy("mesh", pose[:3], pose[3:]), scale)
+        return WMesh(base_dir / m["file"], pose_from_xyz_rpy("mesh", pose[:3], rpy=pose[3:]), scale)
     except InvalidInput as exc:
         if str(exc).startswith(loc.origin):
             raise
@@ -243,10 +243,10 @@ def _endpoint(loc: _Locator, label: str, value: Any, dof: int, robot: Robot | No
     if config is not None and not isinstance(config, str):
         raise loc.fail((label, "config"), f"must be a configuration string such as 'S E W', got {short_repr(config)}")
     try:
-        sols = robot.ik(position_to_pose(x), config, near=near)
+        sols = robot.ik(position_to_pose(x), config=config, near=near)
     except (Unreachable, InvalidInput) as exc:
         raise loc.fail((label, "pose"), str(exc)) from exc
-    if not sols:
+    if len(sols) == 0:
         raise loc.fail((label, "pose"), f"no inverse-kinematics solution within the joint limits of {robot.name}")
     if near is None:
         return np.asarray(sols[0].q, dtype=float)
