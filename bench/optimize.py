@@ -6,7 +6,7 @@ Run: PYTHONPATH=src python bench/optimize.py
 
 import time
 
-from motionstack.optimize import planar3r_example, puma_welding_example
+from motionstack.optimize.examples import planar3r_example, puma_welding_example
 
 
 def main() -> None:

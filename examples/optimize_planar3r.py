@@ -1,6 +1,6 @@
 """[ZhaChen, §5.2, Example 1]: the planar 3R arm's most dexterous path, and its published coefficients."""
 
-from motionstack.optimize import check_published_coefficients, planar3r_example
+from motionstack.optimize.examples import check_published_coefficients, planar3r_example
 
 result = planar3r_example(starts=20)
 print(result)

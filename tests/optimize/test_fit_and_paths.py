@@ -97,8 +97,13 @@ def test_pose_optimisation_on_the_puma_passes_the_knots_and_does_not_lose_to_the
     assert r.constraint("knots").worst <= 1e-9
     assert r.objective <= r.baseline + 1e-6
     assert r.feasible and r.status is not OptimizationStatus.INFEASIBLE
-    traj = r.extra["trajectory"]
+    traj = r.unwrap()
+    assert traj is r.trajectory and r.duration == traj.duration == 6.0 and r.dof == 6
     ends = traj.sample([0.0, 6.0]).poses
+    np.testing.assert_array_equal(r.sample([0.0, 6.0]).poses, ends)
+    assert isinstance(r.coefficients["x"], tuple)
+    with pytest.raises(TypeError):
+        r.coefficients["x"] = ()      # a frozen result holds read-only mappings
     np.testing.assert_allclose(ends, knots, atol=1e-9)
     json.dumps(r.as_dict(), allow_nan=False)
     assert "OptimizationResult(" in repr(r) and len(repr(r)) < 160
@@ -112,8 +117,9 @@ def test_violations_are_reported_never_silently_accepted(puma_knots):
     assert r.status is OptimizationStatus.INFEASIBLE
     assert not r.constraint("velocity").satisfied and r.constraint("velocity").worst > 1.0
     assert r.constraint_violation > 0 and "velocity" in r.message
-    with pytest.raises(PlanningFailed, match="constraint `velocity`"):
+    with pytest.raises(PlanningFailed, match="constraint `velocity`") as info:
         r.unwrap()
+    assert info.value.result is r
 
 
 def test_pose_optimisation_bad_inputs(puma_knots):

@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 from motionstack.cartesian import PoseRuledSurface
-from motionstack.optimize import (
-    OptimizationStatus,
+from motionstack.optimize import OptimizationStatus
+from motionstack.optimize.examples import (
     check_published_coefficients,
     planar3r_example,
     planar3r_objective,

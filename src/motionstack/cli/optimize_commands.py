@@ -105,12 +105,12 @@ def planar3r_example_command(
     plot: PlotOpt = None,
 ) -> None:
     """The planar 3R of [ZhaChen, Example 1] (0.4, 0.4, 0.2 m), (−0.4, 0.2) → (0.4, 0.2), orientation −π/2."""
-    from ..optimize import planar3r_example
+    from ..optimize import examples
 
     outputs = motion_outputs(plot=plot)
 
     with _progress("starts", as_json) as update:
-        result = planar3r_example(order=order, method=method, starts=starts, seed=seed, progress=update)
+        result = examples.planar3r_example(order=order, method=method, starts=starts, seed=seed, progress=update)
     payload = _payload(result)
     payload["published"] = result.extra["published"].as_dict()
     payload["end_residuals"] = {k: float(v) for k, v in result.extra["end_residuals"].items()}

@@ -98,7 +98,7 @@ def fit_command(
     """Fit the section template to the measurements: measured ≈ R(rot)(template − c) + c + (dx, dy)."""
     import numpy as np
 
-    from ..optimize import TABLE3_WEIGHTS, fit_template
+    from ..optimize import examples, fit_template
 
     outputs = motion_outputs(plot=plot, inputs=[section, measurements, weights])
 
@@ -111,10 +111,10 @@ def fit_command(
     if weights is not None:
         w = _read_csv(weights, ("w",), "weights file")[:, 0]
     if table3 is not None:
-        if table3 not in TABLE3_WEIGHTS:
+        if table3 not in examples.TABLE3_WEIGHTS:
             raise InvalidInput(f"`--table3` must be convex or concave, got {table3!r}")
-        w = np.asarray(TABLE3_WEIGHTS[table3][0])
-        wh = TABLE3_WEIGHTS[table3][1]
+        w = np.asarray(examples.TABLE3_WEIGHTS[table3][0])
+        wh = examples.TABLE3_WEIGHTS[table3][1]
         if meas.shape[0] != w.size:
             raise InvalidInput(f"`--table3` weights ten measure points; the measurements file has {meas.shape[0]}")
     h = parse_floats("--height", height)

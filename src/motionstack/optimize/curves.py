@@ -54,7 +54,7 @@ class CurveBasis:
         """Number of coefficients per coordinate."""
         return int(self.order) + 1 if self.kind == "polynomial" else int(self.order)
 
-    def matrix(self, u: ArrayLike, derivative: int = 0) -> FloatArray:
+    def matrix(self, u: ArrayLike, *, derivative: int = 0) -> FloatArray:
         """Basis values (or their ``derivative``-th u-derivative) at ``u``, shape (N, size)."""
         uu = np.clip(np.atleast_1d(np.asarray(u, dtype=float)), 0.0, 1.0)
         n = self.size
@@ -75,7 +75,7 @@ class CurveBasis:
     def gram(self, derivative: int) -> FloatArray:
         """``∫₀¹ B⁽ᵈ⁾ᵀ B⁽ᵈ⁾ du`` (64-point Gauss–Legendre, exact for polynomials of order ≤ 63)."""
         x, w = _GAUSS
-        B = self.matrix((x + 1) / 2, derivative)
+        B = self.matrix((x + 1) / 2, derivative=derivative)
         return B.T @ (B * (w / 2)[:, None])
 
 
@@ -165,12 +165,12 @@ class LinearCurve:
         self.basis, self.coefficients, self.duration = basis, c, float(duration)
         self.domain = (0.0, self.duration)
 
-    def evaluate(self, t: FloatArray, orders: int = 2) -> tuple[FloatArray, ...]:
+    def evaluate(self, t: FloatArray, *, orders: int = 2) -> tuple[FloatArray, ...]:
         """``(r, ṙ, r̈)`` (and r⃛ with ``orders=3``) at times ``t``, each (N, 3)."""
         u = np.asarray(t, dtype=float) / self.duration
         out = []
         for d in range(orders + 1):
-            v = self.basis.matrix(u, d) @ self.coefficients.T / self.duration**d
+            v = self.basis.matrix(u, derivative=d) @ self.coefficients.T / self.duration**d
             full = np.zeros((v.shape[0], 3))
             full[:, : v.shape[1]] = v
             out.append(full)

@@ -106,7 +106,7 @@ class PerformanceIndices:
         }
 
 
-def performance_indices(robot: Robot, q: ArrayLike, qd: ArrayLike | None = None, qdd: ArrayLike | None = None, *,
+def performance_indices(robot: Robot, q: ArrayLike, *, qd: ArrayLike | None = None, qdd: ArrayLike | None = None,
                         axes: Sequence[str] | str | None = None) -> PerformanceIndices:
     """Every index of [ZhaChen, §3.3] along joint samples.
 

@@ -68,8 +68,8 @@ class PoseProblem:
         self.uc = np.linspace(0.0, 1.0, samples)
         self.u_all = np.concatenate([_GX, self.uc])
         self.R_ref = self.slerp(self.u_all).as_matrix()
-        self.B = [basis.matrix(self.u_all, k) for k in range(3)]
-        self.B3 = basis.matrix(_GX, 3)
+        self.B = [basis.matrix(self.u_all, derivative=k) for k in range(3)]
+        self.B3 = basis.matrix(_GX, derivative=3)
         self.config, self.q_seed = config, q_seed
         self.axes = None if robot.task_axes is not None else "pose"
         self._cache: tuple[bytes, dict[str, FloatArray]] | None = None
@@ -208,7 +208,7 @@ class PoseProblem:
 
         def f(u: float) -> float:
             uu = np.array([u])
-            B = [self.basis.matrix(uu, k) for k in range(2)]
+            B = [self.basis.matrix(uu, derivative=k) for k in range(2)]
             R_ref = self.slerp(uu).as_matrix()
             P, Pd, phi, phid = self.curves(c, B, uu)
             ev = {"Pd": Pd, "phi": phi, "phid": phid}
@@ -318,9 +318,11 @@ def optimize_pose_trajectory(
     -------
     OptimizationResult
         ``baseline``: the objective of the reference through the knots (a straight line
-        and SLERP for two knots); ``extra``: ``surface``, ``trajectory`` (a
-        :class:`~motionstack.cartesian.RuledPoseTrajectory`), ``q`` samples, ``problem``.
-        A result that violates a constraint has status INFEASIBLE (``unwrap()`` raises).
+        and SLERP for two knots); ``trajectory``: the optimised
+        :class:`~motionstack.cartesian.RuledPoseTrajectory` (the result samples as it);
+        ``extra``: ``surface``, ``q`` samples, ``problem``. A result that violates a
+        constraint has status INFEASIBLE (``unwrap()`` raises; otherwise it returns the
+        trajectory).
 
     Raises
     ------
@@ -377,11 +379,11 @@ def optimize_pose_trajectory(
     traj = surface.to_pose_trajectory(duration=T, reference=K[:, :3, :3], reference_times=u * T)
     ev = prob.evaluate(out.z)
     return OptimizationResult(
-        objective=value, objective_error=err, baseline=base, constraints=report,
+        objective=value, objective_error=err, baseline=base, constraints=report, trajectory=traj,
         coefficients={n: row.tolist() for n, row in zip(names, c, strict=True)}, curve=curve, method=method,
         iterations=out.iterations, evaluations=out.evaluations, starts=out.starts, solve_time=out.solve_time,
         status=status, message="" if feasible else "constraint violated: " + ", ".join(
             x.name for x in report if not x.satisfied),
-        extra={"surface": surface, "trajectory": traj, "t": prob.uc * T, "q": ev["qc"], "config": config,
+        extra={"surface": surface, "t": prob.uc * T, "q": ev["qc"], "config": config,
                "problem": prob, "z": out.z},
     )

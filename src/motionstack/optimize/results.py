@@ -4,10 +4,13 @@ from __future__ import annotations
 
 import enum
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass, field
+from types import MappingProxyType
 from typing import Any
 
 from ..errors import PlanningFailed
+from ..trajectory import Trajectory, TrajectoryResult
 
 __all__ = ["ConstraintValue", "OptimizationResult", "OptimizationStatus", "CONSTRAINT_TOL"]
 
@@ -68,8 +71,8 @@ def _finite(x: float) -> float:
 
 
 @dataclass(frozen=True, slots=True, eq=False, repr=False)
-class OptimizationResult:
-    """Optimised pose trajectory.
+class OptimizationResult(TrajectoryResult):
+    """Optimised pose trajectory: the result *is* the trajectory it optimised (``duration``, ``dof``, ``sample``).
 
     Attributes
     ----------
@@ -79,8 +82,11 @@ class OptimizationResult:
         The same objective on the reference trajectory (straight line / SLERP through the knots).
     constraints : tuple of ConstraintValue
         Every constraint's worst value along the trajectory (knots included).
-    coefficients : dict of str to list of float
-        Per coordinate (``x, y, z`` of P; ``x2, y2, z2`` of Q when the orientation is
+    trajectory : Trajectory
+        The optimised pose trajectory (a :class:`~motionstack.cartesian.RuledPoseTrajectory`:
+        ``sample(t)`` gives pose samples); what :meth:`unwrap` returns.
+    coefficients : Mapping of str to tuple of float
+        Read-only; per coordinate (``x, y, z`` of P; ``x2, y2, z2`` of Q when the orientation is
         free), ascending powers of the normalised time u = t / T (polynomials) or B-spline
         control points (``curve == 'spline'``).
     curve, method : str
@@ -90,15 +96,16 @@ class OptimizationResult:
     solve_time : float
         Wall time, s.
     status : OptimizationStatus
-    extra : dict
-        Problem-specific data (surface, trajectory, samples) for plots and callers.
+    extra : Mapping
+        Read-only problem-specific data (surface, samples) for plots and callers.
     """
 
     objective: float
     objective_error: float
     baseline: float | None
     constraints: tuple[ConstraintValue, ...]
-    coefficients: dict[str, list[float]]
+    trajectory: Trajectory
+    coefficients: Mapping[str, tuple[float, ...]]
     curve: str
     method: str
     iterations: int
@@ -107,9 +114,13 @@ class OptimizationResult:
     solve_time: float
     status: OptimizationStatus
     message: str = ""
-    extra: dict[str, Any] = field(default_factory=dict)
+    extra: Mapping[str, Any] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
+        object.__setattr__(self, "constraints", tuple(self.constraints))
+        object.__setattr__(self, "coefficients", MappingProxyType(
+            {name: tuple(float(v) for v in values) for name, values in self.coefficients.items()}))
+        object.__setattr__(self, "extra", MappingProxyType(dict(self.extra)))
         for name in ("objective", "objective_error", "solve_time"):
             _finite(getattr(self, name))
         if self.baseline is not None:
@@ -137,14 +148,21 @@ class OptimizationResult:
                 return c
         raise KeyError(f"no constraint {name!r}; have {[c.name for c in self.constraints]}")
 
-    def unwrap(self) -> OptimizationResult:
-        """This result, or :class:`~motionstack.PlanningFailed` naming the worst violated constraint."""
+    def unwrap(self) -> Trajectory:
+        """The optimised trajectory (the payload), or :class:`~motionstack.PlanningFailed` carrying this result.
+
+        Raises
+        ------
+        PlanningFailed
+            The status is INFEASIBLE; the message names the worst violated constraint and
+            ``error.result`` is this result.
+        """
         if self.status is OptimizationStatus.INFEASIBLE:
             worst = max(self.constraints, key=lambda c: c.violation)
             raise PlanningFailed(f"no feasible trajectory: constraint `{worst.name}` worst {worst.worst:.6g} "
                                  f"vs limit {worst.limit:.6g} ({worst.kind}) — hint: more starts, a higher order "
                                  "or other knots", result=self)
-        return self
+        return self.trajectory
 
     def as_dict(self) -> dict[str, Any]:
         """JSON-ready: objective, constraint_violation, coefficients, method, iterations, solve_time, …"""
@@ -154,7 +172,7 @@ class OptimizationResult:
             "baseline": self.baseline,
             "constraint_violation": self.constraint_violation,
             "constraints": {c.name: c.as_dict() for c in self.constraints},
-            "coefficients": self.coefficients,
+            "coefficients": {name: list(values) for name, values in self.coefficients.items()},
             "curve": self.curve,
             "method": self.method,
             "iterations": self.iterations,

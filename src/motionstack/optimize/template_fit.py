@@ -26,13 +26,7 @@ from scipy.optimize import least_squares
 from ..errors import InvalidInput
 from ..validation import FloatArray, as_float_array, as_positive_scalar
 
-__all__ = ["TABLE3_WEIGHTS", "TemplateFit", "fit_template", "profile_distances"]
-
-#: Table 3 of [ZhaChen, §7.1]: weights of measure points 1–10 and of the height, per fitting pass.
-TABLE3_WEIGHTS = {
-    "convex": ([10.0, 2.0, 2.0, 2.0, 2.0, 1.0, 1.0, 1.0, 1.0, 1.0], 10.0),
-    "concave": ([1.0, 1.0, 1.0, 1.0, 1.0, 2.0, 2.0, 2.0, 2.0, 10.0], 10.0),
-}
+__all__ = ["TemplateFit", "fit_template", "profile_distances"]
 
 
 def _densify(template: FloatArray, per_segment: int = 16) -> FloatArray:
@@ -122,7 +116,7 @@ def fit_template(template: ArrayLike, measurements: ArrayLike, *, weights: Array
     measurements : array_like, shape (N, 2)
         Measured points; rows with NaN are missing.
     weights : array_like, shape (N,), optional
-        wᵢ ≥ 0 (default 1); e.g. a row of :data:`TABLE3_WEIGHTS`.
+        wᵢ ≥ 0 (default 1); e.g. a row of ``motionstack.optimize.examples.TABLE3_WEIGHTS`` ([ZhaChen, Table 3]).
     height : array_like, shape (2,), optional
         The given height point; adds ``w_h·h²``.
     height_weight : float

@@ -43,7 +43,7 @@ def plot_pose_optimization(result: object, path: str | os.PathLike[str], *, titl
     """Tool-point path (x–y and x–z) and joint positions of an optimised pose trajectory."""
     plt = pyplot()
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
-    traj = result.extra["trajectory"]  # type: ignore[attr-defined]
+    traj = result.trajectory  # type: ignore[attr-defined]
     s = traj.sample(np.linspace(0.0, traj.duration, 300))
     axes[0].plot(s.position[:, 0], s.position[:, 1], label="x–y")
     axes[0].plot(s.position[:, 0], s.position[:, 2], label="x–z")

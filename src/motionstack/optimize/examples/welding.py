@@ -14,11 +14,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..robot import load_robot
-from ..validation import FloatArray
-from .pose_optimization import optimize_pose_trajectory
-from .results import OptimizationResult
-from .solver import ProgressCallback
+from ...robot import load_robot
+from ...validation import FloatArray
+from ..pose_optimization import optimize_pose_trajectory
+from ..results import OptimizationResult
+from ..solver import ProgressCallback
 
 __all__ = ["WELD_CONFIGURATIONS", "puma_welding_example", "welding_knots"]
 

@@ -10,7 +10,7 @@ P(u) = (Σ a_i uⁱ, Σ b_i uⁱ), u ∈ [0, 1], is a polynomial of order k (6 i
 orientation vector Φ = (0, 0, −π/2), |Φ| = π/2 — is minimised subject to a0 = −0.4,
 b0 = 0.2, Σ a_i = 0.4, Σ b_i = 0.2 and the singularity guard |sin θ2| ≥ ε on the path.
 
-The end constraints are eliminated exactly (:class:`~.curves.KnotInterpolation`), the
+The end constraints are eliminated exactly (:class:`~motionstack.optimize.KnotInterpolation`), the
 objective and its gradient are analytic (64-point Gauss–Legendre), and the optimum is
 re-evaluated independently: F by adaptive quadrature, W and the condition index along
 the path by the robot model (``motionstack.robot.load_robot('planar3r')``, closed-form IK).
@@ -24,13 +24,13 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.integrate import quad
 
-from ..cartesian import PoseRuledSurface
-from ..robot import Robot, load_robot
-from ..spatial import rotz
-from ..validation import FloatArray
-from .curves import CurveBasis, KnotInterpolation, LinearCurve
-from .results import ConstraintValue, OptimizationResult, OptimizationStatus
-from .solver import Problem, ProgressCallback, solve
+from ...cartesian import PoseRuledSurface
+from ...robot import Robot, load_robot
+from ...spatial import rotz
+from ...validation import FloatArray
+from ..curves import CurveBasis, KnotInterpolation, LinearCurve
+from ..results import ConstraintValue, OptimizationResult, OptimizationStatus
+from ..solver import Problem, ProgressCallback, solve
 
 __all__ = ["PLANAR3R_LINKS", "SEED_COEFFICIENTS", "PublishedCheck", "check_published_coefficients",
            "planar3r_example", "planar3r_objective"]
@@ -132,7 +132,7 @@ def check_published_coefficients() -> PublishedCheck:
 
 def _problem(interp: KnotInterpolation, eps: float) -> Problem:
     basis = interp.basis
-    B0, B1 = basis.matrix(_GX), basis.matrix(_GX, 1)
+    B0, B1 = basis.matrix(_GX), basis.matrix(_GX, derivative=1)
     uc = np.linspace(0.0, 1.0, 101)
     C0 = basis.matrix(uc)
     N = interp.null
@@ -205,8 +205,10 @@ def planar3r_example(*, order: int = 6, method: str = "slsqp", starts: int = 20,
     Returns
     -------
     OptimizationResult
-        ``baseline`` is the straight line's F (8.4686); ``extra['published']`` holds
-        :func:`check_published_coefficients`; ``extra['surface']`` the pose ruled surface.
+        ``baseline`` is the straight line's F (8.4686); ``trajectory`` the optimised
+        path as a pose trajectory over the normalised time u ∈ [0, 1] (duration 1);
+        ``extra['published']`` holds :func:`check_published_coefficients`;
+        ``extra['surface']`` the pose ruled surface.
 
     Examples
     --------
@@ -217,7 +219,7 @@ def planar3r_example(*, order: int = 6, method: str = "slsqp", starts: int = 20,
     basis = CurveBasis("polynomial", order)
     interp = KnotInterpolation(basis, [0.0, 1.0], [P_START, P_END])
     if not (isinstance(epsilon, float | int) and 0 < epsilon < 1):
-        from ..errors import InvalidInput
+        from ...errors import InvalidInput
 
         raise InvalidInput(f"`epsilon` must be in (0, 1), got {epsilon!r}")
     out = solve(_problem(interp, float(epsilon)), method=method, starts=starts, seed=seed, maxiter=maxiter,
@@ -244,11 +246,13 @@ def planar3r_example(*, order: int = 6, method: str = "slsqp", starts: int = 20,
               else OptimizationStatus.OPTIMAL if out.converged else OptimizationStatus.FEASIBLE)
     P = LinearCurve(basis, c)
     Q = LinearCurve(basis, np.vstack([c, np.full((1, basis.size), 0.0)]) + _phi_offset(basis))
+    surface = PoseRuledSurface(P, Q)
     return OptimizationResult(
         objective=F, objective_error=err, baseline=baseline, constraints=cons,
+        trajectory=surface.to_pose_trajectory(),
         coefficients={"x": c[0].tolist(), "y": c[1].tolist()}, curve="polynomial", method=method,
         iterations=out.iterations, evaluations=out.evaluations, starts=out.starts, solve_time=out.solve_time,
-        status=status, extra={"surface": PoseRuledSurface(P, Q), "robot_check": chk,
+        status=status, extra={"surface": surface, "robot_check": chk,
                               "published": check_published_coefficients(), "end_residuals": ends},
     )
 
