@@ -25,6 +25,7 @@ _EXPORTS = {
     "MotionError": "errors",
     "PlanningFailed": "errors",
     "ProgramError": "errors",
+    "ProgramLocation": "errors",
     "Singularity": "errors",
     "Unreachable": "errors",
     "JointLimits": "limits",
@@ -41,6 +42,7 @@ __all__ = [
     "MotionError",
     "PlanningFailed",
     "ProgramError",
+    "ProgramLocation",
     "JointSamples",
     "Singularity",
     "Trajectory",
@@ -57,6 +59,7 @@ if TYPE_CHECKING:
         MotionError,
         PlanningFailed,
         ProgramError,
+        ProgramLocation,
         Singularity,
         Unreachable,
     )

@@ -3,7 +3,7 @@
 import pytest
 
 from motionstack.errors import InvalidInput, ProgramError
-from motionstack.io import load_program, read_program_file
+from motionstack.io import load_program, program_language
 
 
 def test_a_directory_given_as_a_program_says_so(tmp_path):
@@ -14,17 +14,19 @@ def test_a_directory_given_as_a_program_says_so(tmp_path):
             load_program(arg)
 
 
-def test_program_files_keep_their_name_and_dialect(tmp_path):
+def test_program_files_keep_their_name_and_language(tmp_path):
     f = tmp_path / "p.al"
     f.write_text("move ARM to C;\n", encoding="utf-8")
-    prog = read_program_file(f)
-    assert (prog.dialect, prog.filename, prog.body[0].target.name) == ("al", str(f), "C")
+    assert program_language(f).name == "al" and program_language(f, language="pdl2").name == "pdl2"
+    prog = load_program(f)
+    assert (prog.language, prog.filename, prog.body[0].target.name) == ("al", str(f), "C")
     assert load_program(f, filename="shown.al").filename == "shown.al"
     bad = tmp_path / "bad.pdl"
     bad.write_text("PROGRAM p\nBEGIN\n  MOVE TO\nEND p\n", encoding="utf-8")
     with pytest.raises(ProgramError) as info:
         load_program(bad)
-    assert info.value.filename == str(bad) and info.value.line == 3
+    assert info.value.location.filename == str(bad) and info.value.location.line == 3
+    assert info.value.location.context == "  MOVE TO\n         ^"
 
 
 def test_non_utf8_program_is_one_line(tmp_path):

@@ -52,7 +52,7 @@ def line_of(text: str, fragment: str) -> int:
 def run(body: str, decls: str = DECLS, *, positions=POSITIONS, io=None, cycles: int = 1, cycle: bool = False,
         **kwargs) -> list:
     """Interpret a PDL2 body; all instructions after the first CycleStart."""
-    prog = parse(program_text(body, decls, cycle=cycle), "pdl2", filename="t.pdl")
+    prog = parse(program_text(body, decls, cycle=cycle), language="pdl2", filename="t.pdl")
     out = list(interpret(prog, positions=positions, io=io if io is not None else SimulatedIO(), cycles=cycles,
                          **kwargs))
     return out[1:] if not cycle else out

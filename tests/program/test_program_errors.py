@@ -9,13 +9,13 @@ from motionstack.errors import ProgramError
 from motionstack.program import SimulatedIO, interpret, parse, positions_from_dict
 
 
-def fail(body: str, decls: str = DECLS, *, positions=POSITIONS, dialect: str = "pdl2", **kw) -> ProgramError:
-    text = program_text(body, decls) if dialect == "pdl2" else body
+def fail(body: str, decls: str = DECLS, *, positions=POSITIONS, language: str = "pdl2", **kw) -> ProgramError:
+    text = program_text(body, decls) if language == "pdl2" else body
     with pytest.raises(ProgramError) as info:
-        list(interpret(parse(text, dialect, filename="bad.prog"), positions=positions, io=SimulatedIO(), **kw))
+        list(interpret(parse(text, language=language, filename="bad.prog"), positions=positions, io=SimulatedIO(), **kw))
     err = info.value
-    assert err.filename == "bad.prog"
-    assert err.context is not None and err.context.splitlines()[-1].endswith("^")
+    assert err.location.filename == "bad.prog"
+    assert err.location.context is not None and err.location.context.splitlines()[-1].endswith("^")
     return err
 
 
@@ -75,17 +75,17 @@ def test_checked_errors_are_located(body, decls, fragment, messages):
     text = program_text(body, decls)
     # The check is eager: interpret() raises before the first instruction is requested.
     with pytest.raises(ProgramError):
-        interpret(parse(text, "pdl2"), positions=POSITIONS)
+        interpret(parse(text, language="pdl2"), positions=POSITIONS)
     err = fail(body, decls)
     for m in messages:
         assert m in str(err), str(err)
     line, column = where(text, *fragment) if isinstance(fragment, tuple) else where(text, fragment)
-    assert (err.line, err.column) == (line, column), str(err)
+    assert (err.location.line, err.location.column) == (line, column), str(err)
 
 
 def test_errors_in_branches_not_taken_are_still_found():
     err = fail("  IF FALSE THEN\n    MOVE CIRCULAR TO table\n  ENDIF")
-    assert "CIRCULAR without VIA" in str(err) and err.line == 7
+    assert "CIRCULAR without VIA" in str(err) and err.location.line == 7
 
 
 def test_missing_position_names_the_declaration_and_how_to_fix_it():
@@ -93,14 +93,14 @@ def test_missing_position_names_the_declaration_and_how_to_fix_it():
     err = fail("  MOVE TO feeder", positions=positions)
     assert "missing position: POSITION `table` has no value" in str(err)
     assert "the positions file has no entry `table`" in str(err) and "motionstack teach --name table" in str(err)
-    assert (err.line, err.column) == (4, 11)  # `  feeder, table, discard : POSITION`
+    assert (err.location.line, err.location.column) == (4, 11)  # `  feeder, table, discard : POSITION`
     err = fail("  MOVE TO feeder", "  feeder : POSITION\n", positions=None)
     assert "no positions file was given" in str(err)
 
 
 def test_a_position_assigned_by_the_program_needs_no_entry():
     text = program_text("  spot := POS(1, 2, 3, 0, 0, 0)\n  MOVE TO spot", "  spot : POSITION\n")
-    assert len(list(interpret(parse(text, "pdl2"), positions={}))) == 2
+    assert len(list(interpret(parse(text, language="pdl2"), positions={}))) == 2
 
 
 def test_positions_file_entry_of_the_wrong_type():
@@ -120,12 +120,12 @@ def test_joint_counts_are_checked_against_the_robot():
 
 def test_declarations_and_program_names():
     err = fail("  DELAY 1", "  n : INTEGER\n  N : REAL\n")
-    assert "`N` is declared twice (first on line 3)" in str(err) and (err.line, err.column) == (4, 3)
+    assert "`N` is declared twice (first on line 3)" in str(err) and (err.location.line, err.location.column) == (4, 3)
     err = fail("  DELAY 1", "  n : INTEGER (TRUE)\n")
     assert "the initial value of `n` (INTEGER) must be an INTEGER, got a BOOLEAN" in str(err)
     with pytest.raises(ProgramError, match="`END other` does not match `PROGRAM pack`") as info:
-        interpret(parse("PROGRAM pack\nBEGIN\nEND other\n", "pdl2"))
-    assert (info.value.line, info.value.column) == (3, 5)
+        interpret(parse("PROGRAM pack\nBEGIN\nEND other\n", language="pdl2"))
+    assert (info.value.location.line, info.value.location.column) == (3, 5)
 
 
 RUNTIME = [  # errors that depend on values: raised while iterating, at the offending place
@@ -154,7 +154,7 @@ def test_runtime_errors_are_located(body, fragment, messages):
         assert m in str(err), str(err)
     lines = text.splitlines()
     line = max(i for i, t in enumerate(lines, 1) if fragment in t and i > lines.index("BEGIN") + 1)
-    assert (err.line, err.column) == (line, lines[line - 1].rfind(fragment) + 1), str(err)
+    assert (err.location.line, err.location.column) == (line, lines[line - 1].rfind(fragment) + 1), str(err)
 
 
 # ---- AL --------------------------------------------------------------------------------------
@@ -180,19 +180,19 @@ AL_ERRORS = [  # (text, fragment that starts at the error's column, message frag
 @pytest.mark.parametrize(("text", "fragment", "messages"), AL_ERRORS, ids=[a[0][:40] for a in AL_ERRORS])
 def test_al_errors_are_located(text, fragment, messages):
     with pytest.raises(ProgramError) as info:
-        interpret(parse(text, "al", filename="bad.al"), positions=POSITIONS)
+        interpret(parse(text, language="al", filename="bad.al"), positions=POSITIONS)
     err = info.value
     for m in messages:
         assert m in str(err), str(err)
-    assert (err.line, err.column, err.filename) == (1, text.find(fragment) + 1, "bad.al")
+    assert (err.location.line, err.location.column, err.location.filename) == (1, text.find(fragment) + 1, "bad.al")
 
 
 def test_al_without_positions_file():
     with pytest.raises(ProgramError, match="no positions file was given"):
-        interpret(parse("move ARM to C;", "al"))
+        interpret(parse("move ARM to C;", language="al"))
 
 
 def test_al_checks_joint_counts():
     positions = positions_from_dict({"C": {"joints": [1, 2, 3]}})
     with pytest.raises(ProgramError, match="has 3 joint values; the robot has 6 joints"):
-        interpret(parse("move ARM to C;", "al"), positions=positions, joint_types=("revolute",) * 6)
+        interpret(parse("move ARM to C;", language="al"), positions=positions, joint_types=("revolute",) * 6)

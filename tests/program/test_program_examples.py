@@ -24,7 +24,7 @@ from motionstack.program import (
     SimulatedIO,
     interpret,
 )
-from motionstack.robot import load
+from motionstack.robot import load_robot
 from motionstack.spatial import axis_angle_to_matrix, make_pose
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples" / "programs"
@@ -40,7 +40,7 @@ CASES = [  # program, positions, I/O, cycles, expected instruction count
 
 @pytest.fixture(scope="module")
 def puma():
-    return load("puma560")
+    return load_robot("puma560")
 
 
 def instructions(program, positions, io, cycles, robot):
@@ -56,7 +56,7 @@ def trans(d):
 
 def check_pose(robot, T, config, where):
     sols = robot.ik(T, config=config)
-    assert sols, where
+    assert len(sols) > 0, f"{where}: {sols.reason}"
     s = sols[0]
     assert abs(np.degrees(s.q[4])) > MIN_WRIST_DEG, f"{where}: wrist q5 = {np.degrees(s.q[4]):.1f}°"
     assert s.condition_index > MIN_CONDITION, f"{where}: condition index {s.condition_index:.3f}"
@@ -128,5 +128,5 @@ def test_weld_uses_lin_spd_and_overrides(puma):
     moves = [i for i in out if isinstance(i, Move)]
     assert (moves[0].speed_override, moves[0].acc_override, moves[0].dec_override) == (0.5, 0.8, 0.8)
     seam, arc = moves[3], moves[4]
-    assert (seam.kind, seam.linear_speed) == ("linear", 0.05)
-    assert (arc.kind, arc.linear_speed, arc.vias[0].name) == ("circular", 0.05, "arc_mid")
+    assert (seam.kind, seam.cartesian["linear_velocity"]) == ("linear", 0.05)
+    assert (arc.kind, arc.cartesian["linear_velocity"], arc.vias[0].name) == ("circular", 0.05, "arc_mid")

@@ -202,13 +202,13 @@ def test_a_wait_that_never_ends_is_a_program_error_naming_the_line():
     with pytest.raises(ProgramError) as info:
         io.wait_until(1, True, 0.0, timeout=60.0, source=src)
     err = info.value
-    assert (err.line, err.column, err.filename) == (7, 3, "pack.pdl")
+    assert (err.location.line, err.location.column, err.location.filename) == (7, 3, "pack.pdl")
     assert "never holds within the 60 s timeout" in str(err)
     assert "no I/O file was given, so $DIN[1] always reads OFF — give one with `--io FILE`" in str(err)
     assert len(str(err)) < 300
     with pytest.raises(ProgramError, match=r"\$DIN\[1\] is not in the I/O file 'io.yaml', so it always reads OFF"):
         SimulatedIO.from_dict({"inputs": {2: {"reads": [True]}}}, origin="I/O file 'io.yaml'").wait_until(1, True, 0.0)
-    assert err.context == "WAIT FOR $DIN[1] = ON\n  ^"
+    assert err.location.context == "WAIT FOR $DIN[1] = ON\n  ^"
     late = SimulatedIO.from_dict({"inputs": {1: [{"at": 100, "value": True}]}})
     with pytest.raises(ProgramError, match="becomes ON only at 100 s"):
         late.wait_until(1, True, 10.0, timeout=60.0, source=src)

@@ -35,16 +35,16 @@ IO = {"inputs": {1: [{"at": 0.5, "value": True}], 2: {"reads": [False, True, Fal
 INSTRUCTIONS = (CycleStart, Move, Hand, Delay, WaitFor, SetOutput, SetFrame)
 
 
-def check(text: str, dialect: str, positions=POSITIONS) -> str:
+def check(text: str, language: str, positions=POSITIONS) -> str:
     """Parse and run ``text``; only ProgramError may escape, and results must be well formed.
 
     Returns how far it got: ``"syntax"``, ``"checked"`` (rejected by a check or at run
     time) or ``"ran"``.
     """
     try:
-        prog = parse(text, dialect, filename="fuzz")
+        prog = parse(text, language=language, filename="fuzz")
     except ProgramError as err:
-        assert err.line is not None and err.line >= 1 and err.column >= 1
+        assert err.location.line is not None and err.location.line >= 1 and err.location.column >= 1
         return "syntax"
     io = SimulatedIO.from_dict(IO)
     t = [0.0]
@@ -68,7 +68,7 @@ def check(text: str, dialect: str, positions=POSITIONS) -> str:
             if isinstance(ins, Delay):
                 assert ins.seconds >= 0.0
     except ProgramError as err:
-        assert err.line is not None and 1 <= err.line <= lines + 1
+        assert err.location.line is not None and 1 <= err.location.line <= lines + 1
         return "checked"
     return "ran"
 

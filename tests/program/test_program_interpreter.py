@@ -48,7 +48,7 @@ def one(body: str, decls: str = DECLS, **kw):
 
 def test_move_to_a_taught_position_carries_the_si_pose_and_the_source():
     text = program_text("  MOVE TO feeder")
-    (start, move) = list(interpret(parse(text, "pdl2", filename="t.pdl"), positions=POSITIONS))
+    (start, move) = list(interpret(parse(text, language="pdl2", filename="t.pdl"), positions=POSITIONS))
     assert isinstance(start, CycleStart) and start.index == 0
     assert isinstance(move, Move) and move.kind == "joint" and not move.fly and not move.advance
     assert isinstance(move.target, PoseTarget) and move.target.name == "feeder"
@@ -56,7 +56,7 @@ def test_move_to_a_taught_position_carries_the_si_pose_and_the_source():
     assert move.target.T[2, 2] == pytest.approx(-1.0)  # B = 180°: tool pointing down
     assert (move.source.line, move.source.column, move.source.text, move.source.filename) == (
         line_of(text, "MOVE TO feeder"), 3, "MOVE TO feeder", "t.pdl")
-    assert (move.speed_override, move.acc_override, move.dec_override, move.linear_speed) == (1.0, 1.0, 1.0, None)
+    assert (move.speed_override, move.acc_override, move.dec_override, move.cartesian.get("linear_velocity")) == (1.0, 1.0, 1.0, None)
 
 
 def test_pos_literal_is_mm_and_zyz_degrees_with_its_configuration():
@@ -103,7 +103,7 @@ def test_circular_and_joint_via_points():
 
 def test_with_overrides_are_fractions_and_lin_spd_is_m_per_s():
     move = one("  MOVE LINEAR TO feeder WITH $PROG_SPD_OVR=50, $PROG_ACC_OVR=80, $PROG_DEC_OVR=25, $LIN_SPD=0.6")
-    assert (move.speed_override, move.acc_override, move.dec_override, move.linear_speed) == (0.5, 0.8, 0.25, 0.6)
+    assert (move.speed_override, move.acc_override, move.dec_override, move.cartesian.get("linear_velocity")) == (0.5, 0.8, 0.25, 0.6)
 
 
 @pytest.mark.parametrize(
@@ -222,7 +222,7 @@ def test_outputs_read_back_and_variables_persist_across_cycles():
 
 
 def test_a_program_without_cycle_runs_once():
-    out = list(interpret(parse(program_text("  DELAY 1"), "pdl2"), positions=POSITIONS, cycles=5))
+    out = list(interpret(parse(program_text("  DELAY 1"), language="pdl2"), positions=POSITIONS, cycles=5))
     assert [type(i).__name__ for i in out] == ["CycleStart", "Delay"]
 
 
@@ -231,7 +231,7 @@ def test_inputs_are_read_when_the_statement_is_reached():
     io = SimulatedIO.from_dict({"inputs": {1: [{"at": 1.0, "value": True}]}})
     now = [0.0]
     text = program_text("  MOVE TO home\n  IF $DIN[1] = ON THEN\n    OPEN HAND 1\n  ELSE\n    CLOSE HAND 1\n  ENDIF")
-    gen = interpret(parse(text, "pdl2"), positions=POSITIONS, io=io, clock=lambda: now[0])
+    gen = interpret(parse(text, language="pdl2"), positions=POSITIONS, io=io, clock=lambda: now[0])
     assert isinstance(next(gen), CycleStart)
     assert isinstance(next(gen), Move)
     assert io.log == ()          # nothing read yet: the move has not been executed
@@ -280,7 +280,7 @@ def test_pack_instruction_stream_matches_the_program():
 
 
 def al(text: str, **kw) -> list[Move]:
-    out = list(interpret(parse(text, "al", filename="demo.al"), positions=POSITIONS, **kw))
+    out = list(interpret(parse(text, language="al", filename="demo.al"), positions=POSITIONS, **kw))
     assert isinstance(out[0], CycleStart)
     return out[1:]
 
@@ -319,7 +319,7 @@ def test_al_with_and_where_together():
 
 
 def test_bad_arguments_are_invalid_input():
-    prog = parse(program_text("  DELAY 1"), "pdl2")
+    prog = parse(program_text("  DELAY 1"), language="pdl2")
     with pytest.raises(InvalidInput, match="`cycles` must be an integer ≥ 1"):
         interpret(prog, cycles=0)
     with pytest.raises(InvalidInput, match="parsed Program"):
@@ -331,7 +331,7 @@ def test_bad_arguments_are_invalid_input():
     with pytest.raises(InvalidInput, match="`wait_timeout`"):
         interpret(prog, wait_timeout=0)
     with pytest.raises(InvalidInput, match="`clock\\(\\)` must return"):
-        list(interpret(parse(program_text("  IF $DIN[1] THEN\n  ENDIF"), "pdl2"), positions=POSITIONS,
+        list(interpret(parse(program_text("  IF $DIN[1] THEN\n  ENDIF"), language="pdl2"), positions=POSITIONS,
                        clock=lambda: float("nan")))
 
 

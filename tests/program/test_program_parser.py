@@ -7,7 +7,16 @@ from program_samples import program_text
 
 from motionstack.errors import InvalidInput, ProgramError
 from motionstack.io import load_program
-from motionstack.program import ast, dialect_for_path, parse
+from motionstack.program import (
+    LANGUAGES,
+    Language,
+    ast,
+    detect_language,
+    get_language,
+    language_for_extension,
+    parse,
+    register_language,
+)
 
 PACK = """PROGRAM pack
 VAR
@@ -32,13 +41,13 @@ END pack
 
 
 def body_of(text: str) -> tuple[ast.Statement, ...]:
-    return parse(text, "pdl2").body
+    return parse(text, language="pdl2").body
 
 
 def test_lecture_pack_program_parses_to_its_statements():
     """The program of seed 000 ("Program example"), line for line."""
-    prog = parse(PACK, "pdl2", filename="pack.pdl")
-    assert (prog.name, prog.cycle, prog.dialect, prog.filename) == ("pack", True, "pdl2", "pack.pdl")
+    prog = parse(PACK, language="pdl2", filename="pack.pdl")
+    assert (prog.name, prog.cycle, prog.language, prog.filename) == ("pack", True, "pdl2", "pack.pdl")
     assert [d.type for d in prog.declarations] == ["POSITION"]
     assert [n.name for n in prog.declarations[0].names] == ["home", "feeder", "table", "discard"]
     kinds = [type(s).__name__ for s in prog.body]
@@ -100,7 +109,7 @@ def test_if_else_nests_and_else_is_optional():
 def test_keywords_are_case_insensitive_and_comments_are_skipped():
     text = ("-- leading comment\nprogram Mixed -- trailing\nvar\n  p : position\n\n   -- blank and comment lines\n"
             "begin\n  Move Linear To p   -- go\n  open hand 1\nend MIXED\n")
-    prog = parse(text, "pdl2")
+    prog = parse(text, language="pdl2")
     assert prog.name == "Mixed" and prog.declarations[0].type == "POSITION"
     assert prog.body[0].trajectory == "linear" and prog.body[0].loc.line == 8
     assert prog.body[1].loc.line == 9
@@ -144,8 +153,8 @@ def test_al_forms_of_craig_5_7_parse():
         "move ARM to C via B with duration = 6*seconds;\n"
         "move ARM to C via B where duration = 3*seconds;\n"
     )
-    prog = parse(text, "al", filename="demo.al")
-    assert prog.dialect == "al" and prog.name == "demo" and not prog.cycle
+    prog = parse(text, language="al", filename="demo.al")
+    assert prog.language == "al" and prog.name == "demo" and not prog.cycle
     m1, m2, m3, m4, m5 = prog.body
     assert (m1.target.name, m1.linearly, m1.vias, m1.duration) == ("C", False, (), None)
     assert m2.linearly and m2.duration.op == "*" and m2.duration.right.name == "seconds"
@@ -156,7 +165,7 @@ def test_al_forms_of_craig_5_7_parse():
 
 
 def test_al_is_free_form_and_case_insensitive():
-    prog = parse("MOVE arm TO c\n  VIA b -- comment\n  WITH DURATION = (1 + 0.5) * seconds ;", "al")
+    prog = parse("MOVE arm TO c\n  VIA b -- comment\n  WITH DURATION = (1 + 0.5) * seconds ;", language="al")
     (m,) = prog.body
     assert m.vias[0].name == "b" and m.duration.op == "*"
 
@@ -181,13 +190,13 @@ def test_al_is_free_form_and_case_insensitive():
 )
 def test_pdl2_syntax_errors_name_token_expected_and_place(text, line, column, fragments):
     with pytest.raises(ProgramError) as info:
-        parse(text, "pdl2", filename="bad.pdl")
+        parse(text, language="pdl2", filename="bad.pdl")
     err = info.value
-    assert (err.line, err.column, err.filename) == (line, column, "bad.pdl")
+    assert (err.location.line, err.location.column, err.location.filename) == (line, column, "bad.pdl")
     assert str(err).startswith("syntax error:")
     for f in fragments:
         assert f in str(err), str(err)
-    caret = err.context.splitlines()[-1]
+    caret = err.location.context.splitlines()[-1]
     assert caret == " " * (column - 1) + "^"
     assert isinstance(err, SyntaxError)  # the standard type callers expect
 
@@ -204,47 +213,93 @@ def test_pdl2_syntax_errors_name_token_expected_and_place(text, line, column, fr
 )
 def test_al_syntax_errors(text, line, column, fragments):
     with pytest.raises(ProgramError) as info:
-        parse(text, "al")
-    assert (info.value.line, info.value.column) == (line, column)
+        parse(text, language="al")
+    assert (info.value.location.line, info.value.location.column) == (line, column)
     for f in fragments:
         assert f in str(info.value)
 
 
 def test_deep_nesting_is_a_program_error_not_a_recursion_error():
-    parse(program_text("  x := " + "(" * 3000 + "1" + ")" * 3000, "  x : INTEGER\n"), "pdl2")  # flat tree
+    parse(program_text("  x := " + "(" * 3000 + "1" + ")" * 3000, "  x : INTEGER\n"), language="pdl2")  # flat tree
     with pytest.raises(ProgramError, match="nests too deeply"):
-        parse(program_text("IF TRUE THEN\n" * 2000 + "ENDIF\n" * 2000, ""), "pdl2")
+        parse(program_text("IF TRUE THEN\n" * 2000 + "ENDIF\n" * 2000, ""), language="pdl2")
     with pytest.raises(ProgramError, match="nests too deeply"):
-        parse(program_text("  b := " + "NOT " * 5000 + "TRUE", "  b : BOOLEAN\n"), "pdl2")
+        parse(program_text("  b := " + "NOT " * 5000 + "TRUE", "  b : BOOLEAN\n"), language="pdl2")
 
 
 # ---- facade ----------------------------------------------------------------------------------
 
 
-def test_dialect_from_extension_and_bad_arguments(tmp_path):
-    assert dialect_for_path("x/pack.pdl") == "pdl2" and dialect_for_path("demo.AL") == "al"
-    with pytest.raises(InvalidInput, match="extension '.txt'"):
-        dialect_for_path("prog.txt")
-    with pytest.raises(InvalidInput, match="unknown `dialect` 'karel'"):
-        parse("", "karel")
+def test_the_registry_holds_pdl2_and_al_by_name_extension_and_detection():
+    assert list(LANGUAGES) == ["pdl2", "al"]
+    pdl2, al = LANGUAGES["pdl2"], LANGUAGES["al"]
+    assert (pdl2.extensions, al.extensions) == ((".pdl", ".pdl2"), (".al",))
+    assert pdl2.emit is None and al.emit is None  # no language writes programs yet
+    assert get_language("pdl2") is pdl2 and get_language("AL") is al
+    assert language_for_extension(".pdl") is pdl2 and language_for_extension(".PDL2") is pdl2
+    assert language_for_extension(".al") is al
+    assert detect_language("-- pick\n\nPROGRAM p\nBEGIN\nEND p") is pdl2
+    assert detect_language("  -- frames from the file\nmove ARM to C;") is al
+    assert (pdl2.detect(PACK), al.detect(PACK)) == (True, False)
+    assert pdl2.parse(PACK, filename="pack.pdl").language == "pdl2"
+    assert parse("move ARM to C;").language == "al"
+    assert parse(PACK).name == "pack"
+
+
+def test_unknown_languages_and_extensions_list_the_registered_ones():
+    registered = r"registered: pdl2 \(\.pdl, \.pdl2\), al \(\.al\)"
+    with pytest.raises(InvalidInput, match="unknown program language 'karel'; " + registered):
+        get_language("karel")
+    with pytest.raises(InvalidInput, match="unknown program language 'karel'"):
+        parse("", language="karel")
+    with pytest.raises(InvalidInput, match="no program language has the extension '.txt'; " + registered):
+        language_for_extension(".txt")
+    with pytest.raises(InvalidInput, match=r"extension \(none\)"):
+        language_for_extension("")
+    with pytest.raises(InvalidInput, match="cannot tell the language of this program text: no registered "
+                                           "language recognises it; pass language= one of: pdl2, al"):
+        detect_language("DELAY 5\n")
     with pytest.raises(InvalidInput, match="program text"):
-        parse(b"PROGRAM p", "pdl2")
+        parse(b"PROGRAM p", language="pdl2")
 
 
-def test_load_program_reads_files_and_text(tmp_path):
+def test_a_language_is_registered_once_with_its_own_extensions():
+    pdl2 = LANGUAGES["pdl2"]
+    with pytest.raises(InvalidInput, match="named 'pdl2' is already registered"):
+        register_language(pdl2)
+    with pytest.raises(InvalidInput, match="the extension '.al' already selects the language 'al'"):
+        register_language(Language("krl", (".src", ".al"), lambda t: False, pdl2.parse, pdl2.lower))
+    assert "krl" not in LANGUAGES
+    with pytest.raises(InvalidInput, match="`name` must be a lower-case identifier"):
+        Language("KRL", (".src",), lambda t: False, pdl2.parse, pdl2.lower)
+    with pytest.raises(InvalidInput, match="`extensions` must be a non-empty tuple"):
+        Language("krl", ("src",), lambda t: False, pdl2.parse, pdl2.lower)
+    with pytest.raises(InvalidInput, match="`lower` of language 'krl' must be callable"):
+        Language("krl", (".src",), lambda t: False, pdl2.parse, None)
+    with pytest.raises(InvalidInput, match="more than one language"):
+        try:  # two languages that both claim a text: detection refuses to choose
+            register_language(Language("al_too", (".al2",), lambda t: t.lstrip().lower().startswith("move"),
+                                       LANGUAGES["al"].parse, LANGUAGES["al"].lower))
+            detect_language("move ARM to C;")
+        finally:
+            from motionstack.program import languages
+            languages._REGISTRY.pop("al_too", None)
+    assert list(LANGUAGES) == ["pdl2", "al"]
+
+
+def test_load_program_reads_files_only(tmp_path):
     f = tmp_path / "p.pdl"
     f.write_text(PACK, encoding="utf-8")
     assert load_program(f).filename == str(f)
     assert load_program(str(f)).name == "pack"
-    assert load_program(PACK).dialect == "pdl2"
-    assert load_program("move ARM to C;").dialect == "al"
-    assert load_program("-- c\n move ARM to C;", filename="x.al").filename == "x.al"
+    assert load_program(f).language == "pdl2"
     g = tmp_path / "demo.txt"
     g.write_text("move ARM to C;", encoding="utf-8")
-    assert load_program(g, "al").body[0].target.name == "C"
+    assert load_program(g, language="al").body[0].target.name == "C"
     with pytest.raises(InvalidInput, match="does not exist"):
         load_program(tmp_path / "missing.pdl")
-    with pytest.raises(InvalidInput, match="cannot tell the language"):
-        load_program("DELAY 5\n")
-    with pytest.raises(InvalidInput, match="cannot tell the language"):
+    with pytest.raises(InvalidInput, match=r"cannot tell the language of '.*demo\.txt' from its extension: "
+                                           "no program language has the extension '.txt'"):
         load_program(g)
+    with pytest.raises(InvalidInput, match="`path` must be a program file path"):
+        load_program(None)

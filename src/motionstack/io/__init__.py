@@ -42,7 +42,7 @@ _EXPORTS = {
     "load_positions": "positions_file",
     "save_position": "positions_file",
     "load_program": "program_file",
-    "read_program_file": "program_file",
+    "program_language": "program_file",
     "read_samples_ros": "ros_trajectory",
     "write_samples_ros": "ros_trajectory",
     "column_names": "sample_columns",
@@ -79,7 +79,7 @@ __all__ = [
     "load_trajectory",
     "MAX_TEXT_BYTES",
     "OutputSet",
-    "read_program_file",
+    "program_language",
     "read_samples",
     "read_samples_csv",
     "read_samples_json",
@@ -114,7 +114,7 @@ if TYPE_CHECKING:
     from .limits_file import LimitsFile, load_limits
     from .output_set import OutputSet
     from .positions_file import load_positions, save_position
-    from .program_file import load_program, read_program_file
+    from .program_file import load_program, program_language
     from .ros_trajectory import read_samples_ros, write_samples_ros
     from .sample_columns import column_names, column_units
     from .sample_files import (

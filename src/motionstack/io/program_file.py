@@ -1,4 +1,4 @@
-"""Program files: ``.pdl``/``.pdl2`` (PDL2) and ``.al`` (AL) text → a parsed program."""
+"""Program files: text in a registered language (``.pdl``/``.pdl2`` PDL2, ``.al`` AL) → a parsed program."""
 
 from __future__ import annotations
 
@@ -6,92 +6,72 @@ import os
 from pathlib import Path
 
 from ..errors import InvalidInput
-from ..program import ast
-from ..program.parser import EXTENSIONS, dialect_for_path, parse, parse_text
+from ..program import Language, ast, get_language, language_for_extension
 from .text_file import read_text_file
 
-__all__ = ["load_program", "read_program_file"]
+__all__ = ["load_program", "program_language"]
 
 
-def read_program_file(
-    path: str | os.PathLike[str], dialect: str | None = None, *, filename: str | None = None
+def program_language(path: str | os.PathLike[str], *, language: str | None = None) -> Language:
+    """The language of the program file ``path``: ``language`` if given, else by its extension.
+
+    Raises
+    ------
+    InvalidInput
+        ``language`` is not a registered name, or no registered language has the
+        file's extension (the message lists the registered ones).
+
+    Examples
+    --------
+    >>> program_language("pick.PDL").name, program_language("pick.txt", language="al").name
+    ('pdl2', 'al')
+    """
+    if language is not None:
+        return get_language(language)
+    try:
+        return language_for_extension(Path(path).suffix)
+    except InvalidInput as exc:
+        raise InvalidInput(f"cannot tell the language of {str(path)!r} from its extension: {exc}") from None
+
+
+def load_program(
+    path: str | os.PathLike[str], *, language: str | None = None, filename: str | None = None
 ) -> ast.Program:
     """Read and parse a program file.
 
     Parameters
     ----------
     path : path-like
-        The program file.
-    dialect : {"pdl2", "al"}, optional
-        Default: from the extension (``.pdl``, ``.pdl2`` → pdl2; ``.al`` → al).
+        The program file (program text goes to :func:`motionstack.program.parse`).
+    language : str, optional
+        A registered language's name (``"pdl2"``, ``"al"``); default: by the file's
+        extension (``.pdl``, ``.pdl2`` → pdl2; ``.al`` → al; :data:`motionstack.program.LANGUAGES`).
     filename : str, optional
         Name used in errors (default: ``path``).
 
     Returns
     -------
     ast.Program
-        With ``filename`` set (default ``path``).
+        With ``filename`` set (default ``path``) and ``language`` the language's name.
 
     Raises
     ------
     InvalidInput
-        The file is missing, a directory, unreadable or not UTF-8; the dialect cannot be
-        told from the extension.
+        ``path`` is not a path; the file is missing, a directory, unreadable or not
+        UTF-8; the language is unknown or cannot be told from the extension.
     ProgramError
-        Syntax errors, with line and column.
+        Syntax errors, with a ``location`` (line, column, caret context, file).
 
     Examples
     --------
     >>> import tempfile, pathlib
     >>> f = pathlib.Path(tempfile.mkdtemp()) / "p.al"
     >>> _ = f.write_text("move ARM to C;\\n", encoding="utf-8")
-    >>> read_program_file(f).body[0].target.name
+    >>> load_program(f).body[0].target.name
     'C'
     """
+    if not isinstance(path, str | os.PathLike):
+        raise InvalidInput(f"`path` must be a program file path, got {type(path).__name__}")
+    lang = program_language(path, language=language)
     text = read_text_file(path, "program file")
-    return parse(text, dialect or dialect_for_path(path), filename=filename or str(path))
-
-
-def load_program(
-    path_or_text: str | os.PathLike[str], dialect: str | None = None, *, filename: str | None = None
-) -> ast.Program:
-    """Read and parse a program file, or parse program text.
-
-    A :class:`pathlib.Path` (or ``os.PathLike``) is a file. A string is a file when it
-    names an existing file or directory, or ends in ``.pdl``/``.pdl2``/``.al``, without a
-    line break; otherwise it is program text (:func:`motionstack.program.parse_text`).
-
-    Parameters
-    ----------
-    path_or_text : path-like or str
-        A program file or program text.
-    dialect : {"pdl2", "al"}, optional
-        Default: from the file extension; for text, PDL2 when it starts with
-        ``PROGRAM`` and AL when it starts with ``move``.
-    filename : str, optional
-        Name used in errors (default: the file's path; none for text).
-
-    Returns
-    -------
-    ast.Program
-
-    Raises
-    ------
-    ProgramError
-        Syntax errors.
-    InvalidInput
-        A missing, directory or unreadable file, or a dialect that cannot be told.
-
-    Examples
-    --------
-    >>> load_program("move ARM to C;").dialect
-    'al'
-    """
-    if isinstance(path_or_text, os.PathLike) or (
-        isinstance(path_or_text, str) and "\n" not in path_or_text
-        and (Path(path_or_text).suffix.lower() in EXTENSIONS or Path(path_or_text).exists())
-    ):
-        return read_program_file(path_or_text, dialect, filename=filename)
-    if not isinstance(path_or_text, str):
-        raise InvalidInput(f"`path_or_text` must be a path or program text, got {type(path_or_text).__name__}")
-    return parse_text(path_or_text, dialect, filename=filename)
+    return lang.parse(text, filename=filename or str(path))

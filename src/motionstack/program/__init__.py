@@ -1,10 +1,12 @@
-"""Robot programs: PDL2 and AL subsets → AST → interpretation → motion instructions.
+"""Robot programs: registered languages (PDL2 and AL subsets) → AST → motion instructions.
 
-This package works on text and mappings only; program, positions and I/O files are read
-(and positions written) by :mod:`motionstack.io`.
+Every language is a :class:`Language` in :data:`LANGUAGES` (name, file extensions,
+detection, parse, lower into the shared instructions, emit). This package works on text
+and mappings only; program, positions and I/O files are read (and positions written) by
+:mod:`motionstack.io`.
 
->>> from motionstack.program import interpret, parse_text
->>> prog = parse_text("move ARM to C via B with duration = 6*seconds;")
+>>> from motionstack.program import interpret, parse
+>>> prog = parse("move ARM to C via B with duration = 6*seconds;")
 >>> from motionstack.program import PoseTarget
 >>> import numpy as np
 >>> frames = {"B": PoseTarget(np.eye(4)), "C": PoseTarget(np.eye(4))}
@@ -12,7 +14,7 @@ This package works on text and mappings only; program, positions and I/O files a
 ['CycleStart', 'Move']
 """
 
-from . import ast
+from . import ast, instructions
 from .instructions import (
     AwayTarget,
     CycleStart,
@@ -34,7 +36,16 @@ from .instructions import (
     WaitFor,
 )
 from .interpreter import interpret
-from .parser import DIALECTS, caret_context, dialect_for_path, dialect_for_text, parse, parse_text
+from .languages import (
+    LANGUAGES,
+    Language,
+    detect_language,
+    get_language,
+    language_for_extension,
+    parse,
+    register_language,
+)
+from .parser import caret_context
 from .positions import (
     check_config,
     format_position_entry,
@@ -44,7 +55,7 @@ from .positions import (
 from .simulated_io import POLL_PERIOD, IOEvent, ReadListInput, SimulatedIO, TimedInput
 
 __all__ = [
-    "DIALECTS",
+    "LANGUAGES",
     "POLL_PERIOD",
     "AwayTarget",
     "CycleStart",
@@ -53,6 +64,7 @@ __all__ = [
     "Instruction",
     "JointDelta",
     "JointTarget",
+    "Language",
     "Move",
     "NearTarget",
     "PartialTarget",
@@ -69,14 +81,16 @@ __all__ = [
     "TimedInput",
     "WaitFor",
     "ast",
+    "instructions",
     "caret_context",
     "check_config",
-    "dialect_for_path",
+    "detect_language",
     "format_position_entry",
-    "dialect_for_text",
+    "get_language",
     "interpret",
+    "language_for_extension",
     "lookup_position",
     "parse",
-    "parse_text",
     "positions_from_dict",
+    "register_language",
 ]

@@ -6,7 +6,7 @@ caret context and the program's file name (:class:`~motionstack.errors.ProgramEr
 
 from __future__ import annotations
 
-from ..errors import ProgramError
+from ..errors import ProgramError, ProgramLocation
 from . import ast
 from .instructions import SourceRef
 from .parser import caret_context
@@ -41,10 +41,8 @@ class Diagnostics:
 
     def error(self, message: str, loc: ast.Location) -> ProgramError:
         """A :class:`ProgramError` at ``loc`` with a caret context (returned, not raised)."""
-        return ProgramError(
-            message, line=loc.line, column=loc.column,
-            context=caret_context(self.program.source, loc.line, loc.column), filename=self.program.filename,
-        )
+        context = caret_context(self.program.source, loc.line, loc.column)
+        return ProgramError(message, location=ProgramLocation(loc.line, loc.column, context, self.program.filename))
 
     def source_ref(self, loc: ast.Location) -> SourceRef:
         """The :class:`SourceRef` (line, column, stripped line text, file) of ``loc``."""

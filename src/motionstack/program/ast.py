@@ -338,7 +338,9 @@ class Program:
 
     Attributes
     ----------
-    dialect : {"pdl2", "al"}
+    language : str
+        The name of the registered :class:`~motionstack.program.Language` that parsed it
+        (``"pdl2"``, ``"al"``): it lowers the program into motion instructions.
     name : str
         ``PROGRAM name`` (PDL2), or the file stem / ``"al"`` for AL.
     end_name : Name or None
@@ -355,7 +357,7 @@ class Program:
     begin : Location
     """
 
-    dialect: Literal["pdl2", "al"]
+    language: str
     name: str
     end_name: Name | None
     declarations: tuple[Declaration, ...]

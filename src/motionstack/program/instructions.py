@@ -12,9 +12,12 @@ only it knows the pose reached by the previous motion.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
+from types import MappingProxyType
 from typing import Literal
 
+from ..errors import ProgramLocation
 from ..validation import FloatArray
 
 __all__ = [
@@ -41,6 +44,7 @@ __all__ = [
 ]
 
 MoveKind = Literal["joint", "linear", "circular"]
+_NO_LIMITS: Mapping[str, float] = MappingProxyType({})
 Frame = Literal["tool", "base"]
 
 
@@ -52,6 +56,12 @@ class SourceRef:
     column: int = 1
     text: str = ""
     filename: str | None = None
+
+    @property
+    def location(self) -> ProgramLocation:
+        """The :class:`~motionstack.ProgramLocation` of an error here (the text with a caret under the column)."""
+        context = f"{self.text}\n{' ' * max(self.column - 1, 0)}^" if self.text else None
+        return ProgramLocation(self.line, self.column, context, self.filename)
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -143,8 +153,12 @@ class Move:
         ``ADVANCE``: the next statement is interpreted as soon as this motion starts.
     speed_override, acc_override, dec_override : float
         ``$PROG_SPD_OVR`` etc. as fractions (0.5 for 50 %); 1.0 when not given.
-    linear_speed : float or None
-        ``$LIN_SPD`` for linear/circular motion, m/s (None = the robot's default).
+    cartesian : mapping of str to float
+        The Cartesian limits this motion sets, by the field names of
+        :class:`motionstack.limits.CartesianLimits` (SI): ``$LIN_SPD`` for a linear or
+        circular motion is ``{"linear_velocity": v}`` (m/s). The executor puts them in
+        place of those fields of the run's Cartesian limits; empty (the default): the
+        run's limits. Read-only.
     duration : float or None
         AL ``with duration = …``: total duration, s (split between the via segments).
     first_duration : float or None
@@ -161,9 +175,13 @@ class Move:
     speed_override: float = 1.0
     acc_override: float = 1.0
     dec_override: float = 1.0
-    linear_speed: float | None = None
+    cartesian: Mapping[str, float] = field(default_factory=lambda: _NO_LIMITS)
     duration: float | None = None
     first_duration: float | None = None
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.cartesian, MappingProxyType):
+            object.__setattr__(self, "cartesian", MappingProxyType(dict(self.cartesian)))
 
 
 @dataclass(frozen=True, slots=True)

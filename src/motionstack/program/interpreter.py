@@ -1,6 +1,7 @@
 """Interpretation: a program's AST → a stream of motion instructions (SI units).
 
-:func:`interpret` works in two steps:
+:func:`interpret` hands the program to its language's ``lower``
+(:mod:`motionstack.program.languages`); for PDL2 and AL that works in two steps:
 
 1. **Check** (eager, when :func:`interpret` is called): PDL2 programs by
    :class:`~motionstack.program.checker.PDL2Checker` — every name is declared, every
@@ -25,12 +26,10 @@ import os
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from typing import Any
 
-from ..errors import InvalidInput, ProgramError
+from ..errors import InvalidInput, ProgramError, ProgramLocation
 from . import ast
-from .al_builder import ALBuilder
-from .checker import PDL2Checker
 from .instructions import Instruction, JointTarget, PoseTarget
-from .pdl2_runner import PDL2Runner
+from .languages import get_language
 from .positions import joint_scale
 from .simulated_io import SimulatedIO
 
@@ -73,7 +72,8 @@ def interpret(
     Parameters
     ----------
     program : ast.Program
-        From :func:`parse`, :func:`parse_text` or :func:`motionstack.io.load_program`.
+        From :func:`parse` or :func:`motionstack.io.load_program`; its ``language``
+        (a registered :class:`Language`) lowers it.
     positions : mapping, optional
         Name → :class:`PoseTarget`/:class:`JointTarget` (:func:`positions_from_dict`, or
         :func:`motionstack.io.load_positions` for a file). PDL2 POSITION/JOINTPOS variables without an initial value
@@ -114,13 +114,13 @@ def interpret(
     Examples
     --------
     >>> from motionstack.program import interpret, parse
-    >>> prog = parse("PROGRAM p\\nBEGIN\\n  MOVE TO JNTP(0, 10, 20, 0, 45, 0) WITH $PROG_SPD_OVR=50\\nEND p\\n", "pdl2")
+    >>> prog = parse("PROGRAM p\\nBEGIN\\n  MOVE TO JNTP(0, 10, 20, 0, 45, 0) WITH $PROG_SPD_OVR=50\\nEND p\\n")
     >>> start, move = interpret(prog)
     >>> move.kind, move.speed_override, move.source.line
     ('joint', 0.5, 3)
     """
     if not isinstance(program, ast.Program):
-        raise InvalidInput(f"`program` must be a parsed Program (see parse_text or motionstack.io.load_program), got {type(program).__name__}")
+        raise InvalidInput(f"`program` must be a parsed Program (see motionstack.program.parse or motionstack.io.load_program), got {type(program).__name__}")
     if isinstance(cycles, bool) or not isinstance(cycles, int) or cycles < 1:
         raise InvalidInput(f"`cycles` must be an integer ≥ 1, got {cycles!r}")
     if isinstance(wait_timeout, bool) or not isinstance(wait_timeout, int | float) or not wait_timeout > 0 \
@@ -133,20 +133,22 @@ def interpret(
         joint_scale(len(tuple(joint_types)), joint_types)  # validates the names
         types = tuple(joint_types)
     table = _positions_arg(positions, types)
+    lower = get_language(program.language).lower
     try:
-        if program.dialect == "al":
-            return iter(ALBuilder(program, table, types).build())
-        symbols = PDL2Checker(program, table, types).check()
+        instructions = lower(program, positions=table, io=io if io is not None else SimulatedIO(),
+                             clock=clock or (lambda: 0.0), cycles=cycles, joint_types=types,
+                             wait_timeout=float(wait_timeout))
     except RecursionError:
-        raise ProgramError("program nests too deeply to interpret", line=1, column=1,
-                           filename=program.filename) from None
-    runner = PDL2Runner(program, symbols, io if io is not None else SimulatedIO(), clock or (lambda: 0.0),
-                     types, float(wait_timeout))
-    return _guard(runner.run(cycles), program.filename)
+        raise _too_deep(program.filename) from None
+    return _guard(iter(instructions), program.filename)
+
+
+def _too_deep(filename: str | None) -> ProgramError:
+    return ProgramError("program nests too deeply to interpret", location=ProgramLocation(1, 1, None, filename))
 
 
 def _guard(gen: Iterator[Instruction], filename: str | None) -> Iterator[Instruction]:
     try:
         yield from gen
     except RecursionError:
-        raise ProgramError("program nests too deeply to interpret", line=1, column=1, filename=filename) from None
+        raise _too_deep(filename) from None

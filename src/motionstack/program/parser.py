@@ -1,7 +1,8 @@
-"""One facade over the lark grammars: program text → :class:`~motionstack.program.ast.Program`.
+"""The lark front ends of PDL2 and AL: program text → :class:`~motionstack.program.ast.Program`.
 
 The grammars ``pdl2.lark`` and ``al.lark`` ship as package data and are compiled once, on
-first use (LALR(1) with lark's contextual lexer). Every syntax error becomes a
+first use (LALR(1) with lark's contextual lexer). The languages are registered (and
+chosen) in :mod:`motionstack.program.languages`. Every syntax error becomes a
 :class:`~motionstack.errors.ProgramError` with the line, the column, the offending token,
 the tokens that would have been accepted and a caret context::
 
@@ -13,10 +14,8 @@ the tokens that would have been accepted and a caret context::
 from __future__ import annotations
 
 import functools
-import os
 from importlib import resources
 from pathlib import Path
-from typing import Literal
 
 import lark
 from lark import Token, Transformer, v_args
@@ -28,16 +27,10 @@ from lark.exceptions import (
     VisitError,
 )
 
-from ..errors import InvalidInput, ProgramError
+from ..errors import InvalidInput, ProgramError, ProgramLocation
 from . import ast
 
-__all__ = ["Dialect", "DIALECTS", "EXTENSIONS", "dialect_for_path", "dialect_for_text", "parse", "parse_text",
-           "caret_context"]
-
-Dialect = Literal["pdl2", "al"]
-DIALECTS: tuple[str, ...] = ("pdl2", "al")
-#: File extensions that select a dialect.
-EXTENSIONS: dict[str, str] = {".pdl": "pdl2", ".pdl2": "pdl2", ".al": "al"}
+__all__ = ["MAX_PROGRAM_LINES", "MAX_TOKEN_CHARS", "caret_context", "parse_al", "parse_pdl2"]
 
 _MAX_EXPECTED = 14
 
@@ -52,26 +45,9 @@ _DESCRIPTIONS = {
 }
 
 
-def dialect_for_path(path: str | os.PathLike[str]) -> str:
-    """The dialect of a program file from its extension (``.pdl`` → pdl2, ``.al`` → al).
-
-    Raises
-    ------
-    InvalidInput
-        The extension is not one of ``.pdl``, ``.pdl2``, ``.al``.
-    """
-    ext = Path(path).suffix.lower()
-    if ext not in EXTENSIONS:
-        raise InvalidInput(
-            f"cannot tell the language of {str(path)!r} from its extension {ext or '(none)'!r}; "
-            f"use one of {', '.join(EXTENSIONS)} or pass the dialect explicitly ('pdl2' or 'al')"
-        )
-    return EXTENSIONS[ext]
-
-
 @functools.cache
-def _parser(dialect: str) -> lark.Lark:
-    grammar = resources.files("motionstack.program").joinpath(f"{dialect}.lark").read_text(encoding="utf-8")
+def _parser(grammar_name: str) -> lark.Lark:
+    grammar = resources.files("motionstack.program").joinpath(f"{grammar_name}.lark").read_text(encoding="utf-8")
     return lark.Lark(grammar, parser="lalr", propagate_positions=True, maybe_placeholders=True)
 
 
@@ -93,14 +69,13 @@ def caret_context(source: str, line: int, column: int) -> str:
 _CONTEXT_CHARS = 80  # characters of a source line quoted in an error
 
 
-def parse(source: str, dialect: str, filename: str | None = None) -> ast.Program:
-    """Parse program text.
+def parse_pdl2(text: str, *, filename: str | None = None) -> ast.Program:
+    """Parse PDL2 program text (the ``pdl2`` language's ``parse``).
 
     Parameters
     ----------
-    source : str
+    text : str
         The program text.
-    dialect : {"pdl2", "al"}
     filename : str, optional
         Shown in errors and carried into the instructions' source references.
 
@@ -111,36 +86,54 @@ def parse(source: str, dialect: str, filename: str | None = None) -> ast.Program
     Raises
     ------
     ProgramError
-        A syntax error: message with the offending token and the expected ones,
-        ``line``, ``column`` and a caret ``context``; more than :data:`MAX_PROGRAM_LINES`
+        A syntax error: message with the offending token and the expected ones, and a
+        ``location`` (line, column, caret context); more than :data:`MAX_PROGRAM_LINES`
         lines; a name or number longer than :data:`MAX_TOKEN_CHARS` characters.
     InvalidInput
-        ``source`` is not a string, or ``dialect`` is unknown.
+        ``text`` is not a string.
 
     Examples
     --------
-    >>> from motionstack.program import parse
-    >>> prog = parse("move ARM to C via B where duration = 3*seconds;", "al")
-    >>> prog.body[0].vias[0].name
+    >>> parse_pdl2("PROGRAM p\\nBEGIN\\n  DELAY 5\\nEND p\\n").name
+    'p'
+    """
+    return _parse(text, "pdl2", filename)
+
+
+def parse_al(text: str, *, filename: str | None = None) -> ast.Program:
+    """Parse AL program text (the ``al`` language's ``parse``).
+
+    Parameters and errors as for :func:`parse_pdl2`.
+
+    Examples
+    --------
+    >>> parse_al("move ARM to C via B where duration = 3*seconds;").body[0].vias[0].name
     'B'
     """
+    return _parse(text, "al", filename)
+
+
+def _location(line: int, column: int, filename: str | None, source: str | None = None) -> ProgramLocation:
+    return ProgramLocation(line, column, caret_context(source, line, column) if source is not None else None, filename)
+
+
+def _parse(source: str, grammar: str, filename: str | None) -> ast.Program:
     if not isinstance(source, str):
-        raise InvalidInput(f"`source` must be the program text (str), got {type(source).__name__}")
-    if dialect not in DIALECTS:
-        raise InvalidInput(f"unknown `dialect` {dialect!r}; choose one of: {', '.join(DIALECTS)}")
+        raise InvalidInput(f"`text` must be the program text (str), got {type(source).__name__}")
     n_lines = source.count("\n") + 1
     if n_lines > MAX_PROGRAM_LINES:
         raise ProgramError(f"the program has {n_lines:,} lines; at most {MAX_PROGRAM_LINES:,} are accepted "
-                           "(parsing takes about 0.1 ms per line) — split it", line=MAX_PROGRAM_LINES + 1, column=1,
-                           filename=filename)
-    parser = _parser(dialect)
+                           "(parsing takes about 0.1 ms per line) — split it",
+                           location=_location(MAX_PROGRAM_LINES + 1, 1, filename))
+    parser = _parser(grammar)
+    too_deep = "program nests too deeply to parse"
     try:
         tree = parser.parse(source)
     except UnexpectedInput as exc:
         raise _syntax_error(exc, source, filename, parser) from None
     except RecursionError:
-        raise ProgramError("program nests too deeply to parse", line=1, column=1, filename=filename) from None
-    builder = _PDL2Builder(source, filename) if dialect == "pdl2" else _ALBuilder(source, filename)
+        raise ProgramError(too_deep, location=_location(1, 1, filename)) from None
+    builder = _PDL2Builder(source, filename) if grammar == "pdl2" else _ALBuilder(source, filename)
     try:
         _check_token_lengths(tree, source, filename)
         return builder.transform(tree)
@@ -148,10 +141,10 @@ def parse(source: str, dialect: str, filename: str | None = None) -> ast.Program
         if isinstance(exc.orig_exc, ProgramError):
             raise exc.orig_exc from None
         if isinstance(exc.orig_exc, RecursionError):
-            raise ProgramError("program nests too deeply to parse", line=1, column=1, filename=filename) from None
+            raise ProgramError(too_deep, location=_location(1, 1, filename)) from None
         raise
     except RecursionError:
-        raise ProgramError("program nests too deeply to parse", line=1, column=1, filename=filename) from None
+        raise ProgramError(too_deep, location=_location(1, 1, filename)) from None
 
 
 #: Most lines of one program: parsing is linear (about 0.1 ms a line), so this bounds it to
@@ -169,71 +162,7 @@ def _check_token_lengths(tree: lark.Tree, source: str, filename: str | None) -> 
         line, column = int(token.line or 1), int(token.column or 1)
         kind = "number" if token.type == "NUMBER" else "name" if token.type == "NAME" else "word"
         raise ProgramError(f"a {kind} of {len(token):,} characters ({str(token)[:20]}…): at most "
-                           f"{MAX_TOKEN_CHARS} are accepted", line=line, column=column,
-                           context=caret_context(source, line, column), filename=filename)
-
-
-def dialect_for_text(text: str) -> str:
-    """The dialect of program text from its first word: ``PROGRAM`` → pdl2, ``move`` → al.
-
-    Comments (``--`` to the end of the line) are skipped.
-
-    Raises
-    ------
-    InvalidInput
-        ``text`` is not a string, or its first word is neither.
-
-    Examples
-    --------
-    >>> dialect_for_text("-- pick\\nPROGRAM p\\nBEGIN\\nEND p")
-    'pdl2'
-    """
-    if not isinstance(text, str):
-        raise InvalidInput(f"`text` must be the program text (str), got {type(text).__name__}")
-    for line in text.splitlines():
-        words = line.split("--")[0].split()
-        if words:
-            first = words[0].lower()
-            if first == "program":
-                return "pdl2"
-            if first == "move":
-                return "al"
-            break
-    raise InvalidInput("cannot tell the language of this program text; pass dialect='pdl2' or 'al'")
-
-
-def parse_text(text: str, dialect: str | None = None, *, filename: str | None = None) -> ast.Program:
-    """Parse program text whose dialect may be told from the text itself.
-
-    Parameters
-    ----------
-    text : str
-        The program text (never a file name: files are read by
-        :func:`motionstack.io.load_program`).
-    dialect : {"pdl2", "al"}, optional
-        Default: :func:`dialect_for_text`.
-    filename : str, optional
-        Shown in errors and carried into the instructions' source references.
-
-    Returns
-    -------
-    ast.Program
-
-    Raises
-    ------
-    ProgramError
-        Syntax errors, with line and column.
-    InvalidInput
-        ``text`` is not a string, or the dialect is unknown or cannot be told.
-
-    Examples
-    --------
-    >>> parse_text("move ARM to C;").dialect
-    'al'
-    """
-    if not isinstance(text, str):
-        raise InvalidInput(f"`text` must be the program text (str), got {type(text).__name__}")
-    return parse(text, dialect if dialect is not None else dialect_for_text(text), filename=filename)
+                           f"{MAX_TOKEN_CHARS} are accepted", location=_location(line, column, filename, source))
 
 
 # ---- syntax errors ------------------------------------------------------------------------
@@ -306,7 +235,7 @@ def _syntax_error(exc: UnexpectedInput, source: str, filename: str | None, parse
         message = f"syntax error: unexpected end of program, expected {_expected(parser, set(exc.expected))}"
     else:  # pragma: no cover - lark has no other UnexpectedInput kinds
         message = f"syntax error: {exc}"
-    return ProgramError(message, line=line, column=column, context=caret_context(source, line, column), filename=filename)
+    return ProgramError(message, location=_location(line, column, filename, source))
 
 
 # ---- tree → AST ---------------------------------------------------------------------------
@@ -324,7 +253,7 @@ def _number(token: Token) -> ast.Number:
 
 @v_args(meta=True)
 class _Expressions(Transformer):
-    """The expression rules shared by both dialects."""
+    """The expression rules shared by both languages."""
 
     def __init__(self, source: str, filename: str | None) -> None:
         super().__init__()
@@ -356,7 +285,7 @@ class _PDL2Builder(_Expressions):
         else:
             (cycle, begin, body), = middle
         return ast.Program(
-            dialect="pdl2", name=str(name), end_name=ast.Name(name=str(end), loc=_loc(end)),
+            language="pdl2", name=str(name), end_name=ast.Name(name=str(end), loc=_loc(end)),
             declarations=decls, body=body, cycle=cycle, source=self.source, filename=self.filename,
             loc=_loc(meta), begin=begin,
         )
@@ -487,7 +416,7 @@ class _ALBuilder(_Expressions):
         stem = Path(self.filename).stem if self.filename else "al"
         first = children[0].loc if children else ast.Location(1, 1)
         return ast.Program(
-            dialect="al", name=stem, end_name=None, declarations=(), body=tuple(children),
+            language="al", name=stem, end_name=None, declarations=(), body=tuple(children),
             cycle=False, source=self.source, filename=self.filename, loc=first, begin=first,
         )
 
@@ -497,19 +426,13 @@ class _ALBuilder(_Expressions):
         for kind, expr in clauses:
             if kind == "with":
                 if duration is not None:
-                    raise ProgramError(
-                        "`with duration` is given twice; give the total duration once",
-                        line=expr.loc.line, column=expr.loc.column,
-                        context=caret_context(self.source, expr.loc.line, expr.loc.column), filename=self.filename,
-                    )
+                    raise ProgramError("`with duration` is given twice; give the total duration once",
+                                       location=_location(expr.loc.line, expr.loc.column, self.filename, self.source))
                 duration = expr
             else:
                 if first is not None:
-                    raise ProgramError(
-                        "`where duration` is given twice; it sets the first segment's duration once",
-                        line=expr.loc.line, column=expr.loc.column,
-                        context=caret_context(self.source, expr.loc.line, expr.loc.column), filename=self.filename,
-                    )
+                    raise ProgramError("`where duration` is given twice; it sets the first segment's duration once",
+                                       location=_location(expr.loc.line, expr.loc.column, self.filename, self.source))
                 first = expr
         return ast.AlMove(
             arm=ast.Name(name=str(arm), loc=_loc(arm)), target=ast.Name(name=str(target), loc=_loc(target)),

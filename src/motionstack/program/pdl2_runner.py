@@ -297,10 +297,10 @@ class PDL2Runner(Diagnostics):
             target = JointDelta(dq * joint_scale(dq.size, self.joint_types))
         else:
             target = PartialTarget(self.number(d.distance, "the FOR distance") * 1e-3, self.target(d.target))
-        options: dict[str, float] = {}
+        options: dict[str, Any] = {}
         for item in s.with_items:
             if item.name == "$LIN_SPD":
-                options["linear_speed"] = self.number(item.value, "`$LIN_SPD` (m/s)", positive=True)
+                options["cartesian"] = {"linear_velocity": self.number(item.value, "`$LIN_SPD` (m/s)", positive=True)}
                 continue
             pct = self.number(item.value, f"`{item.name}` (percent)", positive=True)
             if pct > 100:

@@ -27,9 +27,14 @@ import yaml
 
 from ..errors import InvalidInput
 from ..quoting import short_repr
-from ..spatial import pose_to_position, position_from_mm_deg, position_to_mm_deg, position_to_pose
-from ..spatial.configuration import Configuration
-from ..spatial.pose import as_pose
+from ..spatial import (
+    Configuration,
+    as_pose,
+    pose_to_position,
+    position_from_mm_deg,
+    position_to_mm_deg,
+    position_to_pose,
+)
 from .instructions import JointTarget, PoseTarget
 
 __all__ = [

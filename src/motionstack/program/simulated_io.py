@@ -255,7 +255,7 @@ class SimulatedIO:
         return value
 
     def wait_until(
-        self, n: int, value: bool, t_now: float, timeout: float = 60.0, *, source: SourceRef | None = None
+        self, n: int, value: bool, t_now: float, *, timeout: float = 60.0, source: SourceRef | None = None
     ) -> float:
         """The time at which ``$DIN[n] = value`` first holds, at or after ``t_now``.
 
@@ -334,10 +334,7 @@ class SimulatedIO:
             raise ProgramError(
                 f"WAIT FOR $DIN[{n}] = {_on(value)} never holds within the {timeout:g} s timeout "
                 f"(waiting from t = {t_now:.3f} s): {why} — {fix}",
-                line=None if source is None else source.line,
-                column=None if source is None else source.column,
-                context=None if source is None or not source.text else f"{source.text}\n{' ' * (source.column - 1)}^",
-                filename=None if source is None else source.filename,
+                location=None if source is None else source.location,
             )
         self._log.append(IOEvent(t_now, "wait", n, value, end))
         return end
@@ -371,4 +368,4 @@ class SimulatedIO:
         return self._hands.get(_check_channel("n", n), False)
 
     def __repr__(self) -> str:
-        return f"SimulatedIO(inputs={short_repr(self._scripts, 200)}, origin={self.origin!r})"
+        return f"SimulatedIO(inputs={short_repr(self._scripts, limit=200)}, origin={self.origin!r})"
