@@ -53,7 +53,7 @@ def main() -> None:
     print(f"== puma560 line + arc: {path.length:.3f} m, {pose_traj.duration:.2f} s, 10 ms generator, 1 ms controller")
 
     def run() -> FollowResult:
-        return follow(robot, pose_traj, q_start=q0)
+        return follow(robot, pose_traj, q0=q0)
 
     res = run()
     wall = best_of(run)
@@ -61,7 +61,7 @@ def main() -> None:
     print(f"motionstack follow : {wall * 1e3:8.2f} ms for {n} controller samples "
           f"({n / wall:,.0f} samples/s; goal < 50 ms)")
     print(f"  generator points : {res.t_generator.size}, max path deviation {res.max_path_deviation * 1e3:.4f} mm, "
-          f"peak joint speed {res.peak_fraction['velocity']:.3f} of limit")
+          f"peak joint speed {res.report.peak_fractions()['velocity'].max():.3f} of limit")
     t = np.arange(0.0, pose_traj.duration, 0.01)
     poses = pose_traj.sample(t).poses
     ik_wall = best_of(lambda: robot.ik_batch(poses, near=q0))

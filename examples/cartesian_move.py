@@ -37,7 +37,7 @@ def main() -> None:
     R1 = rotz(0.4) @ T0[:3, :3]
     line = Line(T0[:3, 3], T0[:3, 3] + [0.1, 0.1, -0.08])
     first = plan_pose_trajectory(line, SlerpInterpolation(T0[:3, :3], R1), limits)
-    res1 = follow(puma, first, q_start=q0)
+    res1 = follow(puma, first, q0=q0)
     print(f"line : {first.path_length:.3f} m in {res1.duration:.3f} s, max deviation "
           f"{res1.max_path_deviation * 1e3:.5f} mm, branch '{res1.config}'")
 
@@ -45,10 +45,11 @@ def main() -> None:
     T1 = puma.fk(q1)
     arc = Arc.through(T1[:3, 3], T1[:3, 3] + [0.05, 0.06, 0.02], T1[:3, 3] + [0.0, 0.12, 0.0])
     second = plan_pose_trajectory(arc, SlerpInterpolation(T1[:3, :3], T1[:3, :3]), limits)
-    res2 = follow(puma, second, q_start=q1)
+    res2 = follow(puma, second, q0=q1)
     print(f"arc  : radius {arc.radius:.3f} m, {second.path_length:.3f} m in {res2.duration:.3f} s, "
           f"max deviation {res2.max_path_deviation * 1e3:.5f} mm")
-    print(f"peak joint speed {max(res1.peak_fraction['velocity'], res2.peak_fraction['velocity']):.3f} of the limit")
+    speed = max(r.report.peak_fractions()["velocity"].max() for r in (res1, res2))
+    print(f"peak joint speed {speed:.3f} of the limit")
 
 
 if __name__ == "__main__":

@@ -8,7 +8,7 @@ import pytest
 
 from motionstack.cli import main
 from motionstack.io import read_samples
-from motionstack.robot import load
+from motionstack.robot import load_robot
 from motionstack.spatial import pose_to_position
 
 MOVE = ["move", "--robot", "puma560", "--from", "515.84,-99.05,834.7,-158.46,34.84,179.83",
@@ -45,7 +45,7 @@ def test_out_in_every_format_reads_back(capsys, tmp_path, ext):
     assert table.t[-1] == pytest.approx(payload["duration"], abs=1e-9)
     step = np.diff(table.t)
     assert step[:-1] == pytest.approx(np.full(step.size - 1, 1e-3)) and 0 < step[-1] <= 1e-3 + 1e-12
-    puma = load("puma560")
+    puma = load_robot("puma560")
     if ext != "yaml":     # a ROS JointTrajectory carries no TCP pose
         # the TCP columns are the FK of the joint columns, in ZYZ x, y, z, A, B, C
         np.testing.assert_allclose(table.tcp[:, :3], pose_to_position(puma.fk(table.q))[:, :3], atol=1e-9)
@@ -74,8 +74,9 @@ def test_json_is_strict_with_units_and_joints_from_one(capsys):
     joints = payload["joints"]
     assert [j["joint"] for j in joints] == [1, 2, 3, 4, 5, 6]
     assert all(j["unit"] == "deg" for j in joints)
-    assert max(j["peak_velocity"] for j in joints) == pytest.approx(payload["peaks"]["velocity"], rel=1e-5)
-    puma = load("puma560")
+    assert max(j["peak_fractions"]["velocity"] for j in joints) == pytest.approx(payload["peak_fractions"]["velocity"],
+                                                                              rel=1e-5)
+    puma = load_robot("puma560")
     x0 = pose_to_position(puma.fk(np.radians([j["start"] for j in joints])))
     assert x0[:3] * 1000 == pytest.approx([515.84, -99.05, 834.7], abs=1e-3)
     assert math.degrees(x0[4]) == pytest.approx(34.84, abs=1e-4)
@@ -113,7 +114,7 @@ def test_out_and_plot_are_written_together(capsys, tmp_path):
 def test_move_on_a_urdf_arm(capsys, tmp_path):
     from motionstack.robot.urdf import bundled_urdf
 
-    arm = load("arm7")
+    arm = load_robot("arm7")
     x = pose_to_position(arm.fk(arm.home))
     goal = x.copy()
     goal[2] -= 0.05

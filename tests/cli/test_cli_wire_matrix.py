@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 from cli_wire import run, strict
 
-from motionstack.robot import Robot, load
+from motionstack.robot import Robot, load_robot
 from motionstack.spatial import pose_to_position
 
 PEAK_SLACK = 1 + 1e-6
@@ -58,7 +58,7 @@ def robot_args(request, tmp_path):
     """(CLI robot options, Robot) for each model of the matrix."""
     name = request.param
     if name in BUILT_IN:
-        return ["--robot", name], load(name)
+        return ["--robot", name], load_robot(name)
     if name == "twolink":
         path = tmp_path / "twolink.urdf"
         path.write_text(TWO_LINK)
@@ -114,8 +114,8 @@ def test_move(capsys, robot_args, request):
     assert doc["duration"] > 0 and doc["path_length"] == pytest.approx(np.linalg.norm(p1[:3] - p0[:3]), rel=1e-9)
     assert [j["joint"] for j in doc["joints"]] == list(range(1, arm.dof + 1))
     for j in doc["joints"]:
-        for key in ("peak_velocity", "peak_acceleration"):
-            assert j[key] is None or 0 <= j[key] <= PEAK_SLACK
+        for value in j["peak_fractions"].values():
+            assert value is None or 0 <= value <= PEAK_SLACK
     assert doc["max_path_deviation"] < 1e-3
 
 

@@ -18,7 +18,7 @@ from motionstack.execute import (
 )
 from motionstack.joint import point_to_point
 from motionstack.program.instructions import JointTarget
-from motionstack.robot import load
+from motionstack.robot import load_robot
 
 MOVES = {  # a brisk joint move per model with dynamics (start, goal), rad
     "puma560": ([0.0, -0.6, 0.3, 0.0, 0.9, 0.0], [0.8, -0.2, -0.2, 0.6, 0.4, 0.9]),
@@ -29,7 +29,7 @@ MOVES = {  # a brisk joint move per model with dynamics (start, goal), rad
 
 
 def _desired(name):
-    arm = load(name)
+    arm = load_robot(name)
     q0, q1 = (np.array(x) for x in MOVES[name])
     traj = point_to_point(q0, q1, limits=arm.limits, law="quintic")
     return arm, traj.sample(np.arange(0.0, traj.duration, 1e-3))
@@ -63,13 +63,13 @@ def test_default_controller_tracks_every_model(name):
     assert np.all(np.isfinite(res.q)) and np.all(np.isfinite(res.tau))
     assert 0 < float(np.max(res.max_error)) < 1e-3
     # a higher bandwidth tracks more closely
-    stiff = simulate_axes(arm, desired, ControllerGains(bandwidth=20.0))
+    stiff = simulate_axes(arm, desired, gains=ControllerGains(bandwidth=20.0))
     assert np.max(stiff.max_error) < np.max(res.max_error)
 
 
 def test_pid_is_inertia_scaled_and_tracks_where_the_coupling_allows():
     arm, desired = _desired("puma560")
-    res = simulate_axes(arm, desired, ControllerGains(law="pid"))
+    res = simulate_axes(arm, desired, gains=ControllerGains(law="pid"))
     assert float(np.max(res.max_error)) < 5e-3
 
 
@@ -77,7 +77,7 @@ def test_divergence_is_an_error_naming_time_and_joint():
     """Decentralised PID on planar3r: the light, coupled last links make the 1 kHz loop diverge."""
     arm, desired = _desired("planar3r")
     with pytest.raises(ControllerDiverged) as info:
-        simulate_axes(arm, desired, ControllerGains(law="pid"))
+        simulate_axes(arm, desired, gains=ControllerGains(law="pid"))
     exc = info.value
     assert 1 <= exc.joint <= 3 and 0 < exc.time < desired.t[-1]
     assert f"joint {exc.joint}" in str(exc) and "t = " in str(exc)
@@ -87,16 +87,16 @@ def test_divergence_in_a_program_is_a_located_program_error():
     text = "PROGRAM t\nVAR\n  a, b : JOINTPOS\nBEGIN\n  MOVE TO a\n  MOVE TO b\nEND t\n"
     q0, q1 = (np.array(x) for x in MOVES["planar3r"])
     with pytest.raises(ProgramError) as info:
-        run_program(text, load("planar3r"), dialect="pdl2", start=q0,
+        run_program(load_robot("planar3r"), text, language="pdl2", start=q0,
                     positions={"a": JointTarget(q1), "b": JointTarget(q0)},
                     settings=ExecutionSettings(gains=ControllerGains(law="pid")))
-    assert info.value.line in (5, 6) and info.value.column is not None and "diverged: joint" in str(info.value)
+    assert info.value.location.line in (5, 6) and info.value.location.column is not None and "diverged: joint" in str(info.value)
 
 
 def test_bandwidth_too_high_for_the_period():
     arm, desired = _desired("planar2r")
     with pytest.raises(InvalidInput, match="too high for the controller period"):
-        simulate_axes(arm, desired, ControllerGains(bandwidth=200.0))
+        simulate_axes(arm, desired, gains=ControllerGains(bandwidth=200.0))
 
 
 def _program(tmp_path):
@@ -106,7 +106,7 @@ def _program(tmp_path):
     return prog
 
 
-@pytest.mark.parametrize(("controller", "bandwidth"), [("computed-torque", "10"), ("pid", "8")])
+@pytest.mark.parametrize(("controller", "bandwidth"), [("computed_torque", "10"), ("pid", "8")])
 def test_cli_run_controller_options_and_strict_json(tmp_path, controller, bandwidth):
     """The issue's reproducer: planar2r tracked NaN with exit 0; now finite, valid JSON."""
     r = CliRunner().invoke(app, ["run", str(_program(tmp_path)), "--robot", "planar2r", "--start", "0,90",
@@ -114,8 +114,8 @@ def test_cli_run_controller_options_and_strict_json(tmp_path, controller, bandwi
     assert r.exit_code == 0, r.output
     payload = json_strict(r.stdout)
     te = payload["tracking_error"]["max"]
-    assert te is not None and 0 < te < (5e-3 if controller == "computed-torque" else 0.05)
-    assert 0 < payload["peaks"]["torque"] <= 1
+    assert te is not None and 0 < te < (5e-3 if controller == "computed_torque" else 0.05)
+    assert 0 < payload["peak_fractions"]["torque"] <= 1
 
 
 def test_cli_run_rejects_an_unknown_controller(tmp_path, capsys):
@@ -123,7 +123,7 @@ def test_cli_run_rejects_an_unknown_controller(tmp_path, capsys):
         main(["run", str(_program(tmp_path)), "--robot", "planar2r", "--start", "0,1.5", "--controller", "PID"])
     assert info.value.code == 2
     err = capsys.readouterr().err
-    assert err.count("\n") == 1 and "choose one of: computed-torque, pid" in err
+    assert err.count("\n") == 1 and "choose one of: computed_torque, pid" in err
 
 
 def test_json_without_a_dynamic_model_has_null_not_nan(tmp_path):
@@ -134,6 +134,6 @@ def test_json_without_a_dynamic_model_has_null_not_nan(tmp_path):
     r = CliRunner().invoke(app, ["run", str(prog), "--robot", "scara", "--start", "0,0.5,0.02,0", "--json"])
     assert r.exit_code == 0, r.output
     payload = json_strict(r.stdout)
-    assert payload["peaks"]["torque"] is None and payload["tracking_error"]["max"] is None
+    assert payload["peak_fractions"]["torque"] is None and payload["tracking_error"]["max"] is None
     r = CliRunner().invoke(app, ["run", str(prog), "--robot", "scara", "--start", "0,0.5,0.02,0"])
     assert r.exit_code == 0 and "—" in r.stdout

@@ -8,9 +8,9 @@ from motionstack.execute import ExecutionSettings, execute_instructions, sample_
 from motionstack.joint import point_to_point
 from motionstack.limits import JointLimits
 from motionstack.program import instructions as ins
-from motionstack.robot import load
+from motionstack.robot import load_robot
 
-PUMA = load("puma560")
+PUMA = load_robot("puma560")
 HOME = np.array([0.0, -0.5, 0.3, 0.0, 0.8, 0.0])
 QA = np.array([0.5, -0.3, 0.2, 0.2, 0.9, 0.1])
 QB = np.array([0.9, -0.2, 0.1, 0.3, 1.0, 0.2])
@@ -42,7 +42,7 @@ def run(moves, settings=FAST, io=None):
         yield ins.CycleStart(0, src(1))
         yield from moves
 
-    return execute_instructions(factory, PUMA, io or ScriptedIO(), settings, start="first")
+    return execute_instructions(PUMA, factory, io=io or ScriptedIO(), settings=settings, start="first")
 
 
 def at(result, t):
@@ -91,14 +91,14 @@ def test_speed_override_lengthens_joint_moves_by_the_law_scaling():
         v, a, j = lim.velocity[0] * override, lim.acceleration[0], lim.acceleration[0] * FAST.jerk_factor
         assert expected == pytest.approx(2.5 / v + v / a + a / j, rel=1e-12)  # velocity-bound double-S
         assert res.segments[-1].duration == pytest.approx(expected, rel=1e-12)
-        assert res.peaks["velocity"] <= override * (1 + 1e-9)
+        assert res.peak_fraction("velocity") <= override * (1 + 1e-9)
 
 
 def test_linear_and_circular_moves_follow_the_path():
     T_a = PUMA.fk(QA)
     res = run([
         ins.Move("joint", ins.JointTarget(QA), src(2)),
-        ins.Move("linear", ins.RelativeTarget(np.array([0.05, 0.0, -0.05]), "base"), src(3), linear_speed=0.3),
+        ins.Move("linear", ins.RelativeTarget(np.array([0.05, 0.0, -0.05]), "base"), src(3), cartesian={"linear_velocity": 0.3}),
         ins.Move("circular", ins.PoseTarget(T_a), src(4), vias=(ins.RelativeTarget(np.array([0.05, 0.05, 0.0]), "base"),)),
     ])
     end_lin = next(e.t for e in res.events if e.kind == "move_end" and e.line == 3)
@@ -118,7 +118,7 @@ def test_waits_hands_outputs_and_cycle_times():
     start = next(e.t for e in res.events if e.kind == "move_start" and e.line == 7)
     assert start == pytest.approx(0.5 + 0.25)  # the wait ended at 0.5 s, then the delay
     assert io.writes == [(3, True, 0.5)]
-    assert res.cycle_times == [pytest.approx(res.duration)]
+    assert res.cycle_times == (pytest.approx(res.duration),)
 
 
 def test_controller_simulation_tracks_closely():
@@ -126,23 +126,23 @@ def test_controller_simulation_tracks_closely():
               settings=ExecutionSettings())
     assert res.controller is not None
     assert 0 < res.tracking_error["max"] < 5e-3
-    assert 0 < res.peaks["torque"] <= 1
+    assert 0 < res.peak_fraction("torque") <= 1
 
 
 def test_limit_problems_are_reported_at_the_program_line():
     far = np.array([0.0, -0.5, 0.3, 0.0, 0.8, 9.0])  # beyond joint 6's range
     with pytest.raises(ProgramError) as info:
         run([ins.Move("joint", ins.JointTarget(HOME), src(2)), ins.Move("joint", ins.JointTarget(far), src(7))])
-    assert info.value.line == 7 and "outside the joint range" in str(info.value)
+    assert info.value.location.line == 7 and "outside the joint range" in str(info.value)
     with pytest.raises(ProgramError) as info:
         run([ins.Move("joint", ins.JointTarget(HOME), src(2)),
              ins.Move("circular", ins.PoseTarget(PUMA.fk(QA)), src(9))])
-    assert info.value.line == 9 and "VIA" in str(info.value)
+    assert info.value.location.line == 9 and "VIA" in str(info.value)
     unreachable = PUMA.fk(HOME)
     unreachable[:3, 3] = [3.0, 0.0, 0.0]
     with pytest.raises(ProgramError) as info:
         run([ins.Move("joint", ins.JointTarget(HOME), src(2)), ins.Move("joint", ins.PoseTarget(unreachable), src(4))])
-    assert info.value.line == 4 and "unreachable" in str(info.value)
+    assert info.value.location.line == 4 and "unreachable" in str(info.value)
 
 
 def test_al_via_duration_rules():

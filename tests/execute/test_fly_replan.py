@@ -6,13 +6,13 @@ import numpy as np
 import pytest
 
 from motionstack import InvalidInput, JointLimits
-from motionstack.execute import ExecutionSettings, run_program, sample_timeline
+from motionstack.execute import ExecutionSettings, run_program_file, sample_timeline
 from motionstack.execute.fly_replan import TruncatedTrajectory
 from motionstack.joint import point_to_point
 from motionstack.program import JointTarget
-from motionstack.robot import load
+from motionstack.robot import load_robot
 
-PUMA = load("puma560")
+PUMA = load_robot("puma560")
 QA = np.array([0.0, -0.5, 0.3, 0.0, 0.8, 0.0])
 QB = np.array([0.5, -0.3, 0.2, 0.2, 0.9, 0.1])
 QC = np.array([0.9, -0.2, 0.1, 0.3, 1.0, 0.2])
@@ -25,8 +25,8 @@ MICRO = 1e-3  # s
 def program(tmp_path, body: str, mode: str):
     prog = tmp_path / "fly.pdl"
     prog.write_text("PROGRAM t\nVAR\n  a, b, c, d : JOINTPOS\nBEGIN\n" + body + "END t\n")
-    return run_program(prog, PUMA, positions=POSITIONS, settings=ExecutionSettings(simulate=False, fly_mode=mode),
-                       start="first")
+    return run_program_file(PUMA, prog, positions=POSITIONS, settings=ExecutionSettings(simulate=False, fly_mode=mode),
+                            start="first")
 
 
 def flies(result):
@@ -43,7 +43,7 @@ def test_replanned_fly_ends_earlier_than_the_superposition_by_what_it_saved(tmp_
     assert fast.duration == pytest.approx(slow.duration - ev.detail["saved"], abs=2e-6)
     np.testing.assert_allclose(fast.samples.q[-1], QC, atol=1e-9)
     np.testing.assert_allclose(fast.samples.qd[-1], 0.0, atol=1e-9)
-    assert fast.peaks["velocity"] <= 1 + LIMIT_RTOL and fast.peaks["acceleration"] <= 1 + LIMIT_RTOL
+    assert fast.peak_fraction("velocity") <= 1 + LIMIT_RTOL and fast.peak_fraction("acceleration") <= 1 + LIMIT_RTOL
 
 
 def test_replanned_fly_holds_the_limits_and_passes_continuously(tmp_path):
@@ -78,7 +78,7 @@ def test_a_chain_of_flies_is_replanned_at_each_and_reaches_the_last_target(tmp_p
     assert [e.detail["method"] for e in flies(fast)] == ["replan", "replan"]
     assert fast.duration < slow.duration - 0.02
     np.testing.assert_allclose(fast.samples.q[-1], QD, atol=1e-9)
-    assert fast.peaks["velocity"] <= 1 + LIMIT_RTOL and fast.peaks["acceleration"] <= 1 + LIMIT_RTOL
+    assert fast.peak_fraction("velocity") <= 1 + LIMIT_RTOL and fast.peak_fraction("acceleration") <= 1 + LIMIT_RTOL
 
 
 def test_a_slower_second_motion_keeps_the_superposition(tmp_path):
@@ -96,8 +96,8 @@ def test_superpose_mode_is_the_former_over_fly(tmp_path):
     res = program(tmp_path, body, "superpose")
     first, second = res.segments[-2], res.segments[-1]
     assert second.t0 == pytest.approx(first.t1 - flies(res)[0].detail["overlap"], abs=1e-6)
-    np.testing.assert_array_equal(first.q_end, QB)  # the first motion is whole, the second starts at b
-    np.testing.assert_array_equal(second.q_start, QB)
+    np.testing.assert_array_equal(first.q1, QB)  # the first motion is whole, the second starts at b
+    np.testing.assert_array_equal(second.q0, QB)
 
 
 def test_truncated_trajectory_clamps_to_its_cut():
@@ -132,13 +132,13 @@ def test_replan_fly_refuses_a_motion_that_breaks_a_constraint():
 
     lim = JointLimits(velocity=[1.0], acceleration=[2.0], jerk=[20.0])
     first, second = _segments(lim)
-    ok = replan_fly(first, second, 0.4, lim, micro=MICRO)
+    ok = replan_fly(first, second, 0.4, lim, micro_period=MICRO)
     assert ok is not None and ok.cut == pytest.approx(first.duration - 0.4)
     assert ok.second.duration == pytest.approx(second.duration - ok.saved, abs=1e-12)
     np.testing.assert_allclose(ok.second.sample([0.0]).qd[0], first.traj.sample([ok.cut]).qd[0], atol=1e-12)
     crawl = joint_constraints(JointLimits(velocity=[1e-3]), quantities=("velocity",))
-    assert replan_fly(first, second, 0.4, lim, crawl, micro=MICRO) is None  # the extra constraint fails
-    assert replan_fly(first, second, 0.0, lim, micro=MICRO) is None  # no over-fly, nothing to re-plan
+    assert replan_fly(first, second, 0.4, lim, extra=crawl, micro_period=MICRO) is None  # the extra constraint fails
+    assert replan_fly(first, second, 0.0, lim, micro_period=MICRO) is None  # no over-fly, nothing to re-plan
 
 
 @pytest.mark.parametrize("mode", ["fastest", "superpose"])

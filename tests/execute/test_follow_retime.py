@@ -13,9 +13,9 @@ from motionstack.cartesian import (
 )
 from motionstack.execute import follow
 from motionstack.limits import evaluate, joint_constraints
-from motionstack.robot import load
+from motionstack.robot import load_robot
 
-PUMA = load("puma560")
+PUMA = load_robot("puma560")
 Q0 = np.array([0.1, -0.6, 0.3, 0.2, 0.9, 0.1])
 T0 = PUMA.fk(Q0)
 FAST = CartesianLimits(linear_velocity=1.0, linear_acceleration=3.0, linear_jerk=30.0,
@@ -30,8 +30,8 @@ def _corner_path():
 
 def test_optimal_retiming_beats_the_uniform_stretch_and_keeps_every_limit():
     nominal = _corner_path()
-    uni = follow(PUMA, nominal, q_start=Q0, retime="uniform")
-    opt = follow(PUMA, nominal, q_start=Q0, retime="optimal")
+    uni = follow(PUMA, nominal, q0=Q0, retime="uniform")
+    opt = follow(PUMA, nominal, q0=Q0, retime="optimal")
     assert uni.duration > nominal.duration * 1.5          # the joints cannot follow the nominal timing
     assert opt.duration < 0.7 * uni.duration               # re-timing along the path saves > 30 %
     assert opt.duration >= nominal.duration                 # never faster than the Cartesian timing
@@ -69,4 +69,4 @@ def test_time_warped_pose_chain_rule():
 
 def test_unknown_retime_method():
     with pytest.raises(InvalidInput, match="unknown `retime` 'fast'; choose one of: optimal, uniform"):
-        follow(PUMA, _corner_path(), q_start=Q0, retime="fast")
+        follow(PUMA, _corner_path(), q0=Q0, retime="fast")

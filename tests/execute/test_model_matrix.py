@@ -3,7 +3,7 @@ so do three URDF arms (`run --urdf FILE [--tip LINK]`): a 2-link arm written her
 and Panda URDFs of `example-robot-data`.
 
 Exit 0, valid JSON (NaN rejected), finite tracking error below 5 mrad (5 mm for prismatic
-joints; the computed-torque default controller), peaks at most the limits.
+joints; the computed_torque default controller), peaks at most the limits.
 """
 
 import importlib.metadata
@@ -16,8 +16,8 @@ import pytest
 from typer.testing import CliRunner
 
 from motionstack.cli import app
-from motionstack.execute import ExecutionSettings, run_program
-from motionstack.robot import Robot, load
+from motionstack.execute import ExecutionSettings, run_program_file
+from motionstack.robot import Robot, load_robot
 from motionstack.spatial import pose_to_position
 
 TRACKING_BOUND = 5e-3  # rad (m): the stated bound for the default controller at 10 Hz
@@ -78,7 +78,7 @@ def json_strict(text):
 
 
 def _targets(name, arm=None, start_a=None):
-    arm = load(name) if arm is None else arm
+    arm = load_robot(name) if arm is None else arm
     start, a = (np.array(x) for x in (MODELS[name] if start_a is None else start_a))
     sign = np.where(np.arange(arm.dof) % 2 == 0, -1.0, 1.0)
     b = a + 0.075 * sign
@@ -103,7 +103,7 @@ def _write_program(tmp_path, arm, q):
 def _check_run_payload(arm, payload):
     kinds = [e["motion"] for e in payload["events"] if e["kind"] == "move_start"]
     assert kinds == ["joint", "linear", "circular"]
-    for quantity, peak in payload["peaks"].items():
+    for quantity, peak in payload["peak_fractions"].items():
         assert peak is None if (quantity == "torque" and not arm.has_dynamics) else 0 < peak <= PEAK_SLACK
     te = payload["tracking_error"]["max"]
     if arm.has_dynamics:
@@ -132,7 +132,7 @@ def test_move_line(name):
     assert r.exit_code == 0, r.output
     payload = json_strict(r.stdout)
     assert payload["path_length"] == pytest.approx(float(np.linalg.norm(p1[:3] - p0[:3])), rel=1e-9)
-    assert all(0 < v <= PEAK_SLACK for v in payload["peaks"].values())
+    assert all(0 < v <= PEAK_SLACK for v in payload["peak_fractions"].values())
     assert payload["max_path_deviation"] < 1e-3
 
 
@@ -171,7 +171,7 @@ def test_run_joint_linear_circular_on_urdf_arms(tmp_path, name):
     assert r.exit_code == 0, r.output
     payload = json_strict(r.stdout)
     _check_run_payload(arm, payload)
-    assert arm.has_dynamics and payload["peaks"]["torque"] is not None
+    assert arm.has_dynamics and payload["peak_fractions"]["torque"] is not None
 
 
 def test_two_link_urdf_follows_the_line_in_its_plane(tmp_path):
@@ -180,7 +180,7 @@ def test_two_link_urdf_follows_the_line_in_its_plane(tmp_path):
     _, _, (arm, start, q) = _urdf_arm(tmp_path, "two_link")
     assert arm.task_axes == ("x", "y")
     prog = _write_program(tmp_path, arm, q)
-    res = run_program(prog, arm, start=start, settings=ExecutionSettings(simulate=False))
+    res = run_program_file(arm, prog, start=start, settings=ExecutionSettings(simulate=False))
     line = res.segments[1]
     t = res.samples.t
     inside = (t >= line.t0) & (t <= line.t1)

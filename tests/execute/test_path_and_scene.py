@@ -6,7 +6,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from motionstack import InvalidInput, ProgramError
+from motionstack import InvalidInput, LimitViolation, ProgramError
 from motionstack.cli import main
 from motionstack.execute import (
     CollisionWatch,
@@ -15,19 +15,18 @@ from motionstack.execute import (
     execute_instructions,
     execute_path,
     read_run_scene,
-    run_program,
+    run_program_file,
 )
 from motionstack.io import load_scene
 from motionstack.limits import JointLimits
 from motionstack.plan import CBox, Scene, WBox, make_checker, plan
-from motionstack.program import SimulatedIO
 from motionstack.program import instructions as ins
-from motionstack.robot import load
+from motionstack.robot import load_robot
 
 ROOT = Path(__file__).resolve().parents[2]
 PROGRAMS = ROOT / "examples" / "programs"
 UR5_SCENE = ROOT / "examples" / "scenes" / "ur5_boxes.yaml"
-PUMA = load("puma560")
+PUMA = load_robot("puma560")
 NO_SIM = ExecutionSettings(simulate=False)
 
 
@@ -39,13 +38,13 @@ def _box(centre, size=0.05):
 
 @pytest.fixture(scope="module")
 def pack_run():
-    return run_program(PROGRAMS / "pack.pdl", PUMA, settings=NO_SIM)
+    return run_program_file(PUMA, PROGRAMS / "pack.pdl", settings=NO_SIM)
 
 
 @pytest.fixture(scope="module")
 def ur5_plan():
     scene = load_scene(UR5_SCENE)
-    return scene, plan(scene, "rrt-connect", seed=1, time_limit=10.0)
+    return scene, plan(scene, planner="rrt-connect", seed=1, time_limit=10.0)
 
 
 # --- planned paths as motions ----------------------------------------------------------------
@@ -55,7 +54,8 @@ def test_planned_path_runs_through_the_pipeline(ur5_plan):
     scene, res = ur5_plan
     out = execute_path(scene.robot, res, scene=scene)
     assert [(e.kind, e.detail.get("motion")) for e in out.events] == [("move_start", "path"), ("move_end", "path")]
-    assert out.peaks["velocity"] <= 1 + 1e-9 and out.peaks["acceleration"] <= 1 + 1e-9 and out.peaks["torque"] <= 1
+    assert out.peak_fraction("velocity") <= 1 + 1e-9 and out.peak_fraction("acceleration") <= 1 + 1e-9
+    assert out.peak_fraction("torque") <= 1
     assert 0 < out.tracking_error["max"] < 1e-2                      # the controller simulation ran
     # stop-and-go on the certified polyline: every 1 ms sample lies on one of its straight edges
     W = res.path
@@ -76,16 +76,17 @@ def test_straight_path_through_the_post_is_a_located_contact(ur5_plan):
     with pytest.raises(ProgramError) as info:
         execute_path(scene.robot, [scene.start, scene.goal], scene=scene, source=ins.SourceRef(7, 2))
     text = str(info.value)
-    assert (info.value.line, info.value.column) == (7, 2) and "collision at t = " in text
+    assert (info.value.location.line, info.value.location.column) == (7, 2) and "collision at t = " in text
     assert "robot body 'link" in text and "obstacle 1 (box at [-0.45, 0.0, 0.25])" in text
     assert execute_path(scene.robot, [scene.start, scene.goal], settings=NO_SIM).duration > 0  # no scene: free to go
 
 
 def test_path_must_start_where_the_robot_stands(ur5_plan):
     scene, res = ur5_plan
-    with pytest.raises(ProgramError, match=r"starts 0\.9 rad away .*\(joint 1: 0\.9 against 0\)"):
+    with pytest.raises(InvalidInput, match=r"starts 0\.9 rad away .*\(joint 1: 0\.9 against 0\)") as info:
         execute_path(scene.robot, res, start="home", settings=NO_SIM)
-    with pytest.raises(ProgramError, match="6 joints"):
+    assert not isinstance(info.value, ProgramError)  # a path from no program: no invented line
+    with pytest.raises(InvalidInput, match="6 joints"):
         execute_path(scene.robot, [[0.0, 0.0], [1.0, 1.0]], settings=NO_SIM)
     with pytest.raises(InvalidInput, match=r"`waypoints\[0, 1\]` must be finite"):
         PathMotion([[0.0, np.nan]])
@@ -103,7 +104,7 @@ def test_path_motion_between_program_motions_and_retimed_for_torque():
         yield ins.Move("joint", ins.JointTarget(qa, name="a"), ins.SourceRef(4))
 
     weak = PUMA.with_limits(JointLimits(torque=[0.1 * 97.6, 186.4, 89.4, 24.2, 20.1, 21.3]))
-    res = execute_instructions(factory, weak, SimulatedIO(), NO_SIM, start=np.zeros(6))
+    res = execute_instructions(weak, factory, settings=NO_SIM, start=np.zeros(6))
     assert [s.kind for s in res.segments] == ["joint", "path", "joint"]
     path_seg = res.segments[1]
     k = np.searchsorted(res.samples.t, [path_seg.t0, path_seg.t1])
@@ -112,9 +113,10 @@ def test_path_motion_between_program_motions_and_retimed_for_torque():
     tau = weak.inverse_dynamics(res.samples.q, res.samples.qd, res.samples.qdd)
     assert np.max(np.abs(tau) / weak.limits.torque) <= 1.0
     with pytest.raises(ProgramError) as info:
-        execute_instructions(factory, weak, SimulatedIO(), ExecutionSettings(simulate=False, dynamics="check"),
+        execute_instructions(weak, factory, settings=ExecutionSettings(simulate=False, dynamics="check"),
                              start=np.zeros(6))
-    assert info.value.line in (2, 3, 4) and "torque" in str(info.value)
+    assert isinstance(info.value, LimitViolation)
+    assert info.value.location.line in (2, 3, 4) and "torque" in str(info.value)
 
 
 # --- a scene beside a run --------------------------------------------------------------------
@@ -129,10 +131,10 @@ def test_box_on_the_pack_path_is_the_first_contact(pack_run):
     assert np.linalg.norm(start_wrist - wrist) > 0.2               # nowhere near it at the start
     scene = Scene.arm(PUMA, [_box(wrist)], PUMA.home, PUMA.home, name="cell")
     with pytest.raises(ProgramError) as info:
-        run_program(PROGRAMS / "pack.pdl", PUMA, settings=NO_SIM, scene=scene)
+        run_program_file(PUMA, PROGRAMS / "pack.pdl", settings=NO_SIM, scene=scene)
     err = info.value
     t = float(str(err).split("collision at t = ")[1].split(" s")[0])
-    assert err.line == 12 and seg.t0 <= t <= seg.t0 + 0.5 * seg.duration + 1e-3
+    assert err.location.line == 12 and seg.t0 <= t <= seg.t0 + 0.5 * seg.duration + 1e-3
     assert "robot body 'link" in str(err) and "obstacle 1 (box at" in str(err) and "'cell'" in str(err)
     # the sample just before the reported time is free, the one at it is not
     checker = make_checker(scene)
@@ -143,7 +145,7 @@ def test_box_on_the_pack_path_is_the_first_contact(pack_run):
 
 def test_scene_far_away_changes_nothing(pack_run):
     far = Scene.arm(PUMA, [_box([3.0, 3.0, 3.0], 0.2)], PUMA.home, PUMA.home)
-    res = run_program(PROGRAMS / "pack.pdl", PUMA, settings=NO_SIM, scene=far)
+    res = run_program_file(PUMA, PROGRAMS / "pack.pdl", settings=NO_SIM, scene=far)
     np.testing.assert_array_equal(res.samples.q, pack_run.samples.q)
     assert res.events == pack_run.events
 
@@ -154,19 +156,19 @@ def test_cspace_scene_forbids_joint_values(pack_run):
     bounds = np.column_stack([PUMA.limits.position_min, PUMA.limits.position_max])
     scene = Scene(bounds=bounds, obstacles=(box,), start=PUMA.home, goal=PUMA.home, name="forbidden")
     with pytest.raises(ProgramError) as info:
-        run_program(PROGRAMS / "pack.pdl", PUMA, settings=NO_SIM, scene=scene)
-    assert info.value.line == 16 and "the configuration touches obstacle 1 (box)" in str(info.value)
+        run_program_file(PUMA, PROGRAMS / "pack.pdl", settings=NO_SIM, scene=scene)
+    assert info.value.location.line == 16 and "the configuration touches obstacle 1 (box)" in str(info.value)
 
 
 def test_scene_for_another_robot_is_refused(tmp_path):
     with pytest.raises(InvalidInput, match="is for ur5 .* the run's robot is puma560"):
-        CollisionWatch(load_scene(UR5_SCENE), PUMA)
+        CollisionWatch(PUMA, load_scene(UR5_SCENE))
     nameless = tmp_path / "cell.yaml"
     nameless.write_text("obstacles:\n  - box: {center: [3, 3, 3], size: [0.1, 0.1, 0.1]}\n")
-    scene = read_run_scene(nameless, PUMA, robot_name="puma560")
+    scene = read_run_scene(PUMA, nameless, robot_name="puma560")
     assert scene.robot.name == "puma560" and len(scene.obstacles) == 1
     with pytest.raises(InvalidInput, match="names no robot"):
-        read_run_scene(nameless, PUMA)
+        read_run_scene(PUMA, nameless)
 
 
 def _main(args):
@@ -197,7 +199,7 @@ def test_certified_samples_agree_with_every_distance(pack_run):
     seg = pack_run.segments[1]
     wrist = PUMA.joint_origins(pack_run.samples.q[int(round((seg.t0 + 0.5 * seg.duration) / 1e-3))])[4]
     near = Scene.arm(PUMA, [_box(wrist + [0.0, -0.2, 0.0])], PUMA.home, PUMA.home)   # a near miss
-    watch = CollisionWatch(near, PUMA)
+    watch = CollisionWatch(PUMA, near)
     Q = pack_run.samples.q
     decided = watch._block(Q)
     exact = make_checker(near).distances(Q).min(axis=1)

@@ -13,9 +13,9 @@ import pytest
 
 from motionstack.cli import main
 from motionstack.cli.run_command import _KeptSamples
-from motionstack.execute import ExecutionSettings, RunChunk, run_program
+from motionstack.execute import ExecutionSettings, RunChunk, run_program_file
 from motionstack.io.atomic import STAGE_PREFIX
-from motionstack.robot import load
+from motionstack.robot import load_robot
 from motionstack.trajectory import JointSamples
 
 PROGRAMS = Path(__file__).resolve().parents[2] / "examples" / "programs"
@@ -39,8 +39,9 @@ def test_streamed_csv_holds_the_same_numbers_as_the_run(tmp_path, capsys):
     code, stdout, err = _cli(_run_args("--cycles", "2", "--out", str(out), "--json"), capsys)
     assert code == 0, err
     summary = json.loads(stdout)
-    res = run_program(PACK, load("puma560"), io=PROGRAMS / "pack_io.yaml", cycles=2, start="first")
-    assert summary["peaks"] == res.peaks and summary["cycle_times"] == res.cycle_times
+    res = run_program_file(load_robot("puma560"), PACK, io=PROGRAMS / "pack_io.yaml", cycles=2, start="first")
+    assert summary["peak_fractions"] == {q: res.peak_fraction(q) for q in ("velocity", "acceleration", "torque")}
+    assert summary["cycle_times"] == list(res.cycle_times)
     header = out.read_text().splitlines()[0].split(",")
     assert header[:2] == ["t_s", "q1_deg"] and header[13] == "qdd1_deg_per_s2" and header[-1] == "tau6_Nm"
     assert len(header) == 25   # t, q, q̇, q̈ of 6 joints, τ

@@ -6,9 +6,9 @@ import pytest
 from motionstack import InvalidInput, ProgramError
 from motionstack.execute import ExecutionSettings, run_program, start_configuration
 from motionstack.program import JointTarget, PoseTarget
-from motionstack.robot import Robot, load
+from motionstack.robot import Robot, load_robot
 
-PUMA = load("puma560")
+PUMA = load_robot("puma560")
 NO_SIM = ExecutionSettings(simulate=False)
 QS = np.array([0.0, -0.6, 0.3, 0.0, 0.9, 0.0])
 QA = np.array([0.4, -0.4, 0.2, 0.2, 0.8, 0.1])
@@ -17,25 +17,25 @@ TWO = "PROGRAM t\nVAR\n  a, b : JOINTPOS\nBEGIN\n  MOVE TO a\n  MOVE TO b\nEND t
 POS = {"a": JointTarget(QA, name="a"), "b": JointTarget(QB, name="b"), "s": JointTarget(QS, name="s")}
 
 def test_start_joints_plan_the_first_motion():
-    res = run_program(TWO, PUMA, dialect="pdl2", positions=POS, settings=NO_SIM, start=QS)
+    res = run_program(PUMA, TWO, language="pdl2", positions=POS, settings=NO_SIM, start=QS)
     np.testing.assert_allclose(res.samples.q[0], QS, atol=1e-12)
     assert len(res.segments) == 2 and res.segments[0].duration > 0.1
-    first = run_program(TWO, PUMA, dialect="pdl2", positions=POS, settings=NO_SIM, start="first")
+    first = run_program(PUMA, TWO, language="pdl2", positions=POS, settings=NO_SIM, start="first")
     np.testing.assert_allclose(first.samples.q[0], QA, atol=1e-12)
     assert len(first.segments) == 1  # the old rule: the first destination is where the robot stands
     assert res.duration == pytest.approx(first.duration + res.segments[0].duration, abs=1e-9)
 
 
 def test_start_by_position_name_equals_its_joints():
-    by_name = run_program(TWO, PUMA, dialect="pdl2", positions=POS, settings=NO_SIM, start="s")
-    by_value = run_program(TWO, PUMA, dialect="pdl2", positions=POS, settings=NO_SIM, start=QS)
+    by_name = run_program(PUMA, TWO, language="pdl2", positions=POS, settings=NO_SIM, start="s")
+    by_value = run_program(PUMA, TWO, language="pdl2", positions=POS, settings=NO_SIM, start=QS)
     np.testing.assert_allclose(by_name.samples.q, by_value.samples.q, atol=1e-12)
 
 
 def test_al_first_line_duration_is_honoured():
     """`with duration = 6*seconds` on the first line lasted 0 s when the robot teleported there."""
     frames = {"A": PoseTarget(PUMA.fk(QA), name="A"), "B": PoseTarget(PUMA.fk(QB), name="B")}
-    res = run_program("move ARM to A with duration = 6*seconds;\nmove ARM to B;\n", PUMA, dialect="al",
+    res = run_program(PUMA, "move ARM to A with duration = 6*seconds;\nmove ARM to B;\n", language="al",
                       positions=frames, settings=NO_SIM, start=QS)
     assert res.segments[0].duration == pytest.approx(6.0)
     np.testing.assert_allclose(PUMA.fk(res.samples.q[6000]), frames["A"].T, atol=1e-9)
@@ -45,7 +45,7 @@ def test_bad_starts_are_one_line_errors():
     with pytest.raises(InvalidInput, match="expected 6 joint values"):
         start_configuration(PUMA, [0.0, 1.0])
     with pytest.raises(InvalidInput, match=r"unknown `start` 'nowhere'.*\(a, b\)"):
-        start_configuration(PUMA, "nowhere", {"a": POS["a"], "b": POS["b"]})
+        start_configuration(PUMA, "nowhere", positions={"a": POS["a"], "b": POS["b"]})
     with pytest.raises(InvalidInput, match=r"joint 2 position 4.2 rad is above its maximum"):
         start_configuration(PUMA, [0.0, 4.2, 0.0, 0.0, 0.0, 0.0])
 
@@ -56,9 +56,9 @@ def test_out_of_range_first_target_names_line_column_and_joint_from_1(start):
     bad = QA.copy()
     bad[1] = 4.2  # joint 2 beyond its 225° maximum
     with pytest.raises(ProgramError) as info:
-        run_program(TWO, PUMA, dialect="pdl2", positions={**POS, "a": JointTarget(bad)}, settings=NO_SIM, start=start)
+        run_program(PUMA, TWO, language="pdl2", positions={**POS, "a": JointTarget(bad)}, settings=NO_SIM, start=start)
     exc = info.value
-    assert (exc.line, exc.column) == (5, 3)
+    assert (exc.location.line, exc.location.column) == (5, 3)
     assert "joint 2" in str(exc) and "\n" not in str(exc)
 
 
@@ -76,13 +76,13 @@ def test_missing_limits_message_names_the_field_and_the_fix(tmp_path):
     assert arm.limits.acceleration is None
     pos = {"a": JointTarget(np.array([0.2, 0.3]), name="a"), "b": JointTarget(np.array([0.5, 0.1]), name="b")}
     with pytest.raises(ProgramError) as info:
-        run_program(TWO, arm, dialect="pdl2", positions=pos, settings=NO_SIM, start=np.zeros(2))
+        run_program(arm, TWO, language="pdl2", positions=pos, settings=NO_SIM, start=np.zeros(2))
     text = str(info.value)
     assert "\n" not in text and "`acceleration`" in text and "with_limits" in text and "--limits" in text
-    assert (info.value.line, info.value.column) == (5, 3)  # the first motion, which needs the limits
+    assert (info.value.location.line, info.value.location.column) == (5, 3)  # the first motion, which needs the limits
 
 
 def test_default_start_is_home():
-    res = run_program(TWO, PUMA, dialect="pdl2", positions=POS, settings=NO_SIM)
+    res = run_program(PUMA, TWO, language="pdl2", positions=POS, settings=NO_SIM)
     np.testing.assert_allclose(res.samples.q[0], PUMA.home, atol=1e-12)
     assert len(res.segments) == 2

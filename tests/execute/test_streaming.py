@@ -12,14 +12,15 @@ from motionstack.execute import (
     RunChunk,
     TimelineSampler,
     run_program,
+    run_program_file,
     sample_timeline,
     simulate_axes,
 )
 from motionstack.program import JointTarget
-from motionstack.robot import load
+from motionstack.robot import load_robot
 
 PROGRAMS = Path(__file__).resolve().parents[2] / "examples" / "programs"
-PUMA = load("puma560")
+PUMA = load_robot("puma560")
 QA = np.array([0.0, -0.5, 0.3, 0.0, 0.8, 0.0])
 QB = np.array([0.5, -0.3, 0.2, 0.2, 0.9, 0.1])
 QC = np.array([0.9, -0.2, 0.1, 0.3, 1.0, 0.2])
@@ -31,12 +32,16 @@ ONE_PASS = 10**9  # a chunk larger than any run here: sampled in one pass
 
 def _short(cycles, chunk, law="computed_torque", sink=None, simulate=True):
     settings = ExecutionSettings(chunk_samples=chunk, simulate=simulate, gains=ControllerGains(law=law))
-    return run_program(SHORT, PUMA, dialect="pdl2", positions=POSITIONS, cycles=cycles, settings=settings,
+    return run_program(PUMA, SHORT, language="pdl2", positions=POSITIONS, cycles=cycles, settings=settings,
                        start="first", sink=sink)
 
 
 def _same_summary(a, b):
-    assert a.cycle_times == b.cycle_times and a.peaks == b.peaks and a.tracking_error == b.tracking_error
+    assert a.cycle_times == b.cycle_times and a.tracking_error == b.tracking_error
+    for q in ("position", "velocity", "acceleration", "torque"):  # the chunk-by-chunk report is exact
+        for x, y in ((a.report.peak_fractions(), b.report.peak_fractions()), (a.report.peak_values(), b.report.peak_values())):
+            assert (q in x) == (q in y) and (q not in x or np.array_equal(x[q], y[q]))
+    assert a.report.binding == b.report.binding
     assert [e.as_dict() for e in a.events] == [e.as_dict() for e in b.events]
     assert a.sample_count == b.sample_count and a.duration == b.duration and a.warnings == b.warnings
 
@@ -75,8 +80,8 @@ def test_pack_chunked_equals_one_pass_with_cartesian_overfly_program():
     """palletize flies between linear moves (Cartesian over-fly replaces a segment): still exact."""
     kw = dict(positions=PROGRAMS / "palletize_positions.yaml", io=PROGRAMS / "palletize_io.yaml", cycles=2,
               start="first")
-    whole = run_program(PROGRAMS / "palletize.pdl", PUMA, settings=ExecutionSettings(chunk_samples=ONE_PASS), **kw)
-    chunked = run_program(PROGRAMS / "palletize.pdl", PUMA, settings=ExecutionSettings(chunk_samples=333), **kw)
+    whole = run_program_file(PUMA, PROGRAMS / "palletize.pdl", settings=ExecutionSettings(chunk_samples=ONE_PASS), **kw)
+    chunked = run_program_file(PUMA, PROGRAMS / "palletize.pdl", settings=ExecutionSettings(chunk_samples=333), **kw)
     _same_summary(whole, chunked)
     _same_arrays(chunked, whole.samples, whole.torque, whole.controller)
 
@@ -109,7 +114,7 @@ def test_timeline_sampler_blocks_equal_one_call():
 def test_axis_simulator_rejects_a_step_off_the_period():
     res = _short(1, ONE_PASS, simulate=False)
     s = res.samples
-    sim = AxisSimulator(PUMA, None, 1e-3)
+    sim = AxisSimulator(PUMA, None, period=1e-3)
     part = sim.track(sample_timeline(s.q[0], res.segments, s.t[:100]).samples)
     np.testing.assert_array_equal(part.q, simulate_axes(PUMA, sample_timeline(s.q[0], res.segments, s.t[:100]).samples).q)
     with pytest.raises(Exception, match="uniform"):

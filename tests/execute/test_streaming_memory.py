@@ -15,7 +15,7 @@ SRC = Path(__file__).resolve().parents[2] / "src"
 #: the libraries a run uses are imported (VmRSS: numba's LLVM and pinocchio alone are ~175 MB)
 #: and its own peak (VmHWM) after the run. (The rusage of a child is no use here: Linux carries
 #: the parent's high-water mark over fork/exec.)
-_CHILD = ("import sys\nimport motionstack.execute, motionstack.io, motionstack.robot\n"
+_CHILD = ("import sys\nimport motionstack.execute.executor, motionstack.io.sample_files, motionstack.robot.robot\n"
           "from motionstack.cli import main\n"
           "status = lambda key: next(l for l in open('/proc/self/status') if l.startswith(key))\n"
           "libraries = status('VmRSS')\ntry:\n    main(sys.argv[1:])\nfinally:\n"

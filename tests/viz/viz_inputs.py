@@ -44,6 +44,6 @@ def run_result() -> SimpleNamespace:
               Event(T, 14, "move_end", {"motion": "joint"})]
     torque = np.column_stack([30.0 * np.sin(s.t), 40.0 + 0.0 * s.t])
     return SimpleNamespace(samples=s, torque=torque, controller=SimpleNamespace(error=1e-4 * s.qd),
-                           events=events, cycle_times=[T1 + 1e-3, T - T1 - 1e-3], peaks={"velocity": 1.0,
+                           events=events, cycle_times=[T1 + 1e-3, T - T1 - 1e-3], peak_fractions={"velocity": 1.0,
                            "acceleration": 0.9, "torque": 0.6}, warnings=["slowed joint 2 by 1.2×"], segments=[],
                            duration=T)

@@ -41,6 +41,8 @@ __all__ = ["move"]
 
 commands = new_commands()
 
+_QUANTITIES = ("velocity", "acceleration")  # the joint limits a Cartesian motion is slowed down for
+
 
 def _position(option: str, text: str | None, mm: bool, deg: bool) -> np.ndarray | None:
     arr = parse_floats(option, text)
@@ -54,24 +56,40 @@ def _position(option: str, text: str | None, mm: bool, deg: bool) -> np.ndarray 
     return out
 
 
-def _joint_report(arm, samples, spline, *, deg: bool, mm: bool) -> list[dict[str, object]]:
+def _joint_report(arm, samples, report, *, deg: bool, mm: bool) -> list[dict[str, object]]:
     """Per joint (numbered from 1): name, unit, start and end value, peak velocity/acceleration
     as a fraction of its limit — exact peaks of the 1 ms spline, as the summary's."""
     import numpy as np
 
     rev = np.array([t == "revolute" for t in arm.joint_types])
     scale = np.where(rev, 1.0 / DEG if deg else 1.0, 1e3 if mm else 1.0)
-    lim = arm.limits
-    peaks = spline.peak
+    fractions = report.peak_fractions()
 
-    def fraction(peak: np.ndarray, limit: np.ndarray | None) -> list[float | None]:
-        return [None] * arm.dof if limit is None else [round(float(v), 6) for v in peak / limit]
+    def fraction(name: str, j: int) -> float | None:
+        peak = fractions.get(name)
+        return None if peak is None else round(float(peak[j]), 6)
 
-    vel, acc = fraction(peaks["velocity"], lim.velocity), fraction(peaks["acceleration"], lim.acceleration)
     return [{"joint": j + 1, "name": arm.joint_names[j],
              "unit": ("deg" if deg else "rad") if rev[j] else ("mm" if mm else "m"),
              "start": round(float(samples.q[0, j] * scale[j]), 9), "end": round(float(samples.q[-1, j] * scale[j]), 9),
-             "peak_velocity": vel[j], "peak_acceleration": acc[j]} for j in range(arm.dof)]
+             "peak_fractions": {name: fraction(name, j) for name in _QUANTITIES}} for j in range(arm.dof)]
+
+
+def _binding(report, arm) -> dict[str, object] | None:
+    """The binding joint limit: quantity, joint (from 1) and its name, fraction."""
+    b = report.binding
+    if b is None:
+        return None
+    name = arm.joint_names[b.joint - 1] if b.joint is not None else None
+    return {"quantity": b.quantity, "joint": b.joint, "joint_name": name, "fraction": b.fraction}
+
+
+def _largest_fractions(report) -> dict[str, float | None]:
+    """The largest fraction of its limit over the joints, per quantity (``None``: no limit)."""
+    import numpy as np
+
+    fractions = report.peak_fractions()
+    return {name: (float(np.max(fractions[name])) if name in fractions else None) for name in _QUANTITIES}
 
 
 @commands.command()
@@ -91,8 +109,8 @@ def move(
     angular_accel: Annotated[float | None, typer.Option("--angular-accel", help="rad/s² (deg/s² with --deg); default 4π rad/s²")] = None,
     blend: Annotated[float | None, typer.Option("--blend", help="over-fly distance at a linear via (default ¼ of the shorter segment)")] = None,
     orientation: Annotated[str, typer.Option("--orientation", help="slerp | axis-angle | euler")] = "slerp",
-    rate: Annotated[float, typer.Option("--rate", help="generator period, s")] = 0.01,
-    micro: Annotated[float, typer.Option("--micro", help="controller period, s")] = 0.001,
+    period: Annotated[float, typer.Option("--period", help="generator period, s")] = 0.01,
+    micro_period: Annotated[float, typer.Option("--micro-period", help="controller period, s")] = 0.001,
     config: Annotated[str | None, typer.Option("--config", help="configuration flags, e.g. 'S E W'")] = None,
     joints: Annotated[str | None, typer.Option("--start", help="joints before the move, j1,…,jn (rad, m; deg/mm with --deg/--mm): keeps their IK branch and seeds numeric IK; default: home for robots with numeric IK only, the --config branch otherwise")] = None,
     strict: Annotated[bool, typer.Option("--strict", help="fail instead of slowing down at joint limits")] = False,
@@ -105,7 +123,7 @@ def move(
     animate_frames: AnimateFramesOpt = 120,
     as_json: Annotated[bool, typer.Option("--json", help="print one JSON object (strict JSON, units stated)")] = False,
 ) -> None:
-    """Plan a Cartesian motion, invert it on the robot at --rate and micro-interpolate to --micro.
+    """Plan a Cartesian motion, invert it on the robot every --period and micro-interpolate to --micro-period.
 
     The robot: --robot NAME or --urdf FILE [--tip LINK], optionally --limits FILE (see
     `motionstack robots --help`).
@@ -122,12 +140,7 @@ def move(
         plan_pose_trajectory,
         polyline,
     )
-    from ..execute import DEFAULT_LINEAR_SPEED, follow
-    from ..execute.settings import (
-        DEFAULT_ANGULAR_ACCELERATION,
-        DEFAULT_ANGULAR_SPEED,
-        DEFAULT_LINEAR_ACCELERATION,
-    )
+    from ..execute import DEFAULT_CARTESIAN_LIMITS, follow
     from ..io import SampleTable, write_samples
     from ..spatial import position_to_pose
 
@@ -144,12 +157,13 @@ def move(
         raise InvalidInput("`--circular` needs `--via` (the arc passes through it)")
     length_scale = 1e-3 if mm else 1.0
     angle_scale = DEG if deg else 1.0
+    d = DEFAULT_CARTESIAN_LIMITS  # the defaults of `run`
     limits = CartesianLimits(
-        linear_velocity=DEFAULT_LINEAR_SPEED if speed is None else speed * length_scale,
-        linear_acceleration=DEFAULT_LINEAR_ACCELERATION if accel is None else accel * length_scale,
+        linear_velocity=d.linear_velocity if speed is None else speed * length_scale,
+        linear_acceleration=d.linear_acceleration if accel is None else accel * length_scale,
         linear_jerk=None if jerk is None else jerk * length_scale,
-        angular_velocity=DEFAULT_ANGULAR_SPEED if angular_speed is None else angular_speed * angle_scale,
-        angular_acceleration=DEFAULT_ANGULAR_ACCELERATION if angular_accel is None else angular_accel * angle_scale,
+        angular_velocity=d.angular_velocity if angular_speed is None else angular_speed * angle_scale,
+        angular_acceleration=d.angular_acceleration if angular_accel is None else angular_accel * angle_scale,
     )
     T0, T1 = position_to_pose(p0), position_to_pose(p1)
     R0, R1 = T0[:3, :3], T1[:3, :3]
@@ -173,7 +187,8 @@ def move(
     warnings = []
     if pose_traj.time_scale > 1.0:
         warnings.append(f"slowed the motion by {pose_traj.time_scale:.4g}× to keep Cartesian accelerations within limits")
-    result = follow(arm, pose_traj, rate=rate, micro=micro, config=config, strict=strict, q_start=q_start)
+    result = follow(arm, pose_traj, period=period, micro_period=micro_period, config=config, strict=strict,
+                    q0=q_start)
     warnings += result.warnings
     jscale = 1.0 / DEG if deg else 1.0
     with outputs:
@@ -192,7 +207,8 @@ def move(
         what = f"{arm.name}: {'arc' if circular else 'line'} move, {pose_traj.path_length:.4g} m in {result.duration:.3f} s"
         if report is not None:
             write_motion_report(outputs.path("--report"), result.samples, title=what, robot=arm, limits=arm.limits,
-                                units=joint_units(arm.joint_types, deg=deg, mm=mm), peaks=result.peak_fraction,
+                                units=joint_units(arm.joint_types, deg=deg, mm=mm),
+                                peaks=_largest_fractions(result.report),
                                 warnings=warnings, max_frames=animate_frames,
                                 summary={"path length": f"{pose_traj.path_length:.6g} m",
                                          "max path deviation": f"{result.max_path_deviation * 1e3:.4g} mm",
@@ -205,12 +221,16 @@ def move(
         "robot": arm.name,
         "duration": result.duration,
         "path_length": pose_traj.path_length,
-        "peaks": result.peak_fraction,
+        "peak_fractions": _largest_fractions(result.report),
+        "binding": _binding(result.report, arm),
         "max_path_deviation": result.max_path_deviation,
-        "joints": _joint_report(arm, result.samples, result.trajectory, deg=deg, mm=mm),
-        "warnings": warnings,
-        "units": {"duration": "s", "path_length": "m", "peaks": "fraction of the joint limit",
-                  "max_path_deviation": "m", "joints": "start/end in each joint's unit; peaks as fractions of its limit"},
+        "joints": _joint_report(arm, result.samples, result.report, deg=deg, mm=mm),
+        "warnings": list(warnings),
+        "units": {"duration": "s", "path_length": "m",
+                  "peak_fractions": "largest fraction of the joint limit over the joints (exact peaks)",
+                  "binding": "the joint limit closest to being reached, joint numbered from 1",
+                  "max_path_deviation": "m",
+                  "joints": "start/end in each joint's unit; peak_fractions of its limits"},
     }
     if as_json:
         typer.echo(dumps(payload))
@@ -220,9 +240,8 @@ def move(
     table.add_column("value", justify="right")
     table.add_row("duration (s)", f"{result.duration:.6g}")
     table.add_row("path length (m)", f"{pose_traj.path_length:.6g}")
-    for name in ("velocity", "acceleration"):
-        value = result.peak_fraction.get(name)
+    for name, value in payload["peak_fractions"].items():
         table.add_row(f"peak joint {name} (fraction of limit)", "—" if value is None else f"{value:.4f}")
     table.add_row("max path deviation (mm)", f"{result.max_path_deviation * 1000:.6f}")
-    table.add_row("controller samples", f"{len(result.samples)} @ {micro * 1000:g} ms")
+    table.add_row("controller samples", f"{len(result.samples)} @ {micro_period * 1000:g} ms")
     Console().print(table)

@@ -174,7 +174,7 @@ def write_motion_report(path: os.PathLike[str] | str, samples: JointSamples, *, 
     """
     from ..viz import write_report
 
-    result = SimpleNamespace(samples=samples, peaks=dict(peaks or {}), warnings=list(warnings), torque=torque)
+    result = SimpleNamespace(samples=samples, peak_fractions=dict(peaks or {}), warnings=list(warnings), torque=torque)
     write_report(path, result, title=title, limits=limits,
                  joint_types=joint_types if joint_types is not None else (robot.joint_types if robot else None),
                  units=units, joint_labels=joint_labels,

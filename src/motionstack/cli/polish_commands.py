@@ -206,9 +206,11 @@ def path_command(
     res = None
     if execute and xyzabc.shape[0] >= 2:
         traj = polishing_trajectory(T_w_C, T_ee_part, feed=feed * scale)
-        res = follow(arm, traj, q_start=None if arm.closed_form is not None else arm.home)
-        payload.update(duration=res.duration, max_path_deviation=res.max_path_deviation, peaks=res.peak_fraction,
-                      warnings=res.warnings)
+        res = follow(arm, traj, q0=None if arm.closed_form is not None else arm.home)
+        fractions = {q: float(np.max(v)) for q, v in res.report.peak_fractions().items()
+                     if q in ("velocity", "acceleration")}
+        payload.update(duration=res.duration, max_path_deviation=res.max_path_deviation, peak_fractions=fractions,
+                       warnings=list(res.warnings))
     elif shows:
         raise InvalidInput(f"`{shows[0]}`: {xyzabc.shape[0]} polishing point(s) make no motion — give at least 2")
     with outputs:
@@ -227,13 +229,13 @@ def path_command(
         title = f"{arm.name}: polishing path through {xyzabc.shape[0]} points, {res.duration:.3g} s" if res else ""
         if report is not None:
             write_motion_report(outputs.path("--report"), res.samples, title=title, robot=arm, limits=arm.limits,
-                                units=joint_units(arm.joint_types, deg=deg, mm=mm), peaks=res.peak_fraction,
+                                units=joint_units(arm.joint_types, deg=deg, mm=mm), peaks=fractions,
                                 warnings=res.warnings, max_frames=animate_frames,
                                 summary={"max path deviation": f"{res.max_path_deviation * 1e3:.4g} mm"})
         if animate is not None:
             write_animation(outputs.path("--animate"), res.samples, arm, title=title, max_frames=animate_frames)
     payload["units"] = {"points": "X, Y, Z m; A, B, C rad (ZYZ)", "duration": "s", "max_path_deviation": "m",
-                       "peaks": "fraction of the joint limit (null: no limit)"}
+                       "peak_fractions": "largest fraction of the joint limit over the joints"}
     if as_json:
         typer.echo(dumps(payload))
         return

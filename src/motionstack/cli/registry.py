@@ -41,7 +41,7 @@ COMMANDS: tuple[CommandEntry, ...] = (
     _entry("batch", "batch_command",
            "Run every job of JOBS (each a motionstack command line) and record each result as it finishes."),
     _entry("move", "cartesian_commands",
-           "Plan a Cartesian motion, invert it on the robot at --rate and micro-interpolate to --micro."),
+           "Plan a Cartesian motion, invert it on the robot every --period and micro-interpolate to --micro-period."),
     _entry("interpolate", "interpolate_command",
            "Interpolate knots with one of the multi-point methods [Rocco, pp. 63–82], [Niku, §5.5]."),
     _entry("plan", "plan_command", "Plan a certified collision-free path from the scene's start to its goal."),

@@ -1,25 +1,58 @@
-"""The execution pipeline: instructions → trajectories → IK → micro-interpolation → checks → controller."""
+"""The execution pipeline: instructions → trajectories → IK → micro-interpolation → checks → controller.
 
-from .collision_watch import CollisionWatch, read_run_scene
-from .controller import (
-    CONTROL_LAWS,
-    AxisSimulator,
-    ControlLaw,
-    ControllerDiverged,
-    ControllerGains,
-    ControllerResult,
-    simulate_axes,
-)
-from .executor import execute_instructions
-from .follow import SINGULARITY_EPS, FollowResult, follow
-from .micro_interpolation import JointSpline, MicroInterpolation, micro_interpolate
-from .path_motion import PathMotion
-from .results import Event, RunChunk, RunResult, Sink
-from .runner import execute_path, run_program
-from .settings import DEFAULT_LINEAR_SPEED, ExecutionSettings
-from .start import StartSpec, start_configuration
-from .timeline import Segment, TimelineSampler, TimelineSamples, sample_timeline
-from .torque_retiming import DYNAMICS_MODES, DynamicsMode, TorqueRetiming, retime_for_torque
+The names load on first use (:mod:`motionstack.lazy_exports`): the command line reads the
+execution choices (:mod:`.modes`: the controller law, the dynamics and fly modes) without
+importing the pipeline (numpy, pinocchio). This is a start-up-cost measure, not a way
+around an import cycle.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from ..lazy_exports import lazy_exports
+
+_EXPORTS = {
+    "AxisSimulator": "controller",
+    "CollisionWatch": "collision_watch",
+    "CONTROL_LAWS": "modes",
+    "ControlLaw": "modes",
+    "ControllerDiverged": "controller",
+    "ControllerGains": "controller",
+    "ControllerResult": "controller",
+    "DEFAULT_CARTESIAN_LIMITS": "settings",
+    "DYNAMICS_MODES": "modes",
+    "DynamicsMode": "modes",
+    "Event": "results",
+    "execute_instructions": "executor",
+    "execute_path": "runner",
+    "ExecutionSettings": "settings",
+    "FLY_MODES": "modes",
+    "FlyMode": "modes",
+    "follow": "pose_following",
+    "FollowResult": "pose_following",
+    "JointSpline": "micro_interpolation",
+    "micro_interpolate": "micro_interpolation",
+    "MicroInterpolation": "micro_interpolation",
+    "PathMotion": "path_motion",
+    "read_run_scene": "collision_watch",
+    "retime_for_torque": "torque_retiming",
+    "run_program": "runner",
+    "run_program_file": "runner",
+    "RunChunk": "results",
+    "RunResult": "results",
+    "sample_timeline": "timeline",
+    "Segment": "timeline",
+    "simulate_axes": "controller",
+    "SINGULARITY_EPS": "pose_following",
+    "Sink": "results",
+    "start_configuration": "start",
+    "StartSpec": "start",
+    "Timeline": "timeline",
+    "TimelineSampler": "timeline",
+    "TimelineSamples": "timeline",
+    "TorqueRetiming": "torque_retiming",
+}
 
 __all__ = [
     "AxisSimulator",
@@ -29,11 +62,13 @@ __all__ = [
     "ControllerDiverged",
     "ControllerGains",
     "ControllerResult",
-    "DEFAULT_LINEAR_SPEED",
+    "DEFAULT_CARTESIAN_LIMITS",
     "DYNAMICS_MODES",
     "DynamicsMode",
     "Event",
     "ExecutionSettings",
+    "FLY_MODES",
+    "FlyMode",
     "FollowResult",
     "JointSpline",
     "MicroInterpolation",
@@ -44,6 +79,7 @@ __all__ = [
     "Segment",
     "Sink",
     "StartSpec",
+    "Timeline",
     "TimelineSampler",
     "TimelineSamples",
     "TorqueRetiming",
@@ -54,7 +90,31 @@ __all__ = [
     "read_run_scene",
     "retime_for_torque",
     "run_program",
+    "run_program_file",
     "sample_timeline",
     "simulate_axes",
     "start_configuration",
 ]
+
+if TYPE_CHECKING:
+    from .collision_watch import CollisionWatch, read_run_scene
+    from .controller import (
+        AxisSimulator,
+        ControllerDiverged,
+        ControllerGains,
+        ControllerResult,
+        simulate_axes,
+    )
+    from .executor import execute_instructions
+    from .micro_interpolation import JointSpline, MicroInterpolation, micro_interpolate
+    from .modes import CONTROL_LAWS, DYNAMICS_MODES, FLY_MODES, ControlLaw, DynamicsMode, FlyMode
+    from .path_motion import PathMotion
+    from .pose_following import SINGULARITY_EPS, FollowResult, follow
+    from .results import Event, RunChunk, RunResult, Sink
+    from .runner import execute_path, run_program, run_program_file
+    from .settings import DEFAULT_CARTESIAN_LIMITS, ExecutionSettings
+    from .start import StartSpec, start_configuration
+    from .timeline import Segment, Timeline, TimelineSampler, TimelineSamples, sample_timeline
+    from .torque_retiming import TorqueRetiming, retime_for_torque
+
+__getattr__, __dir__ = lazy_exports(__name__, globals(), _EXPORTS)

@@ -9,6 +9,8 @@ it.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from ..cartesian import (
@@ -21,6 +23,7 @@ from ..cartesian import (
     TimedPosePath,
     plan_pose_trajectory,
 )
+from ..errors import LimitViolation
 from ..program import instructions as ins
 from ..robot import Robot
 from ..spatial import Configuration
@@ -48,12 +51,14 @@ def plan_pose(robot: Robot, q0: FloatArray, move: ins.Move, settings: ExecutionS
         raise program_error(
             f"a {move.kind} motion cannot change the arm configuration (from '{robot.configuration(q0)}' "
             f"to '{cfg}') — use a joint move to change it", src)
-    spd = (move.linear_speed if move.linear_speed is not None else settings.linear_speed) * move.speed_override
+    c = replace(settings.cartesian, **move.cartesian) if move.cartesian else settings.cartesian  # $LIN_SPD
+    spd = c.linear_velocity * move.speed_override
     acc = min(move.acc_override, move.dec_override)
-    climits = CartesianLimits(linear_velocity=spd, linear_acceleration=settings.linear_acceleration * acc,
-                              linear_jerk=settings.linear_jerk * acc,
-                              angular_velocity=settings.angular_speed * move.speed_override,
-                              angular_acceleration=settings.angular_acceleration * acc)
+    climits = CartesianLimits(linear_velocity=spd, linear_acceleration=c.linear_acceleration * acc,
+                              linear_jerk=c.linear_jerk * acc,
+                              angular_velocity=c.angular_velocity * move.speed_override,
+                              angular_acceleration=c.angular_acceleration * acc,
+                              angular_jerk=None if c.angular_jerk is None else c.angular_jerk * acc)
     rot = SlerpInterpolation(T0[:3, :3], T1[:3, :3])
     dp = float(np.linalg.norm(T1[:3, 3] - T0[:3, 3]))
     if move.kind == "circular":
@@ -71,7 +76,8 @@ def plan_pose(robot: Robot, q0: FloatArray, move: ins.Move, settings: ExecutionS
     if move.duration is not None:
         if move.duration < pose_traj.duration * (1 - 1e-9):
             raise program_error(
-                f"duration {move.duration:g} s is shorter than the {pose_traj.duration:.4g} s the limits allow", src)
+                f"duration {move.duration:g} s is shorter than the {pose_traj.duration:.4g} s the limits allow", src,
+                category=LimitViolation)
         pose_traj = pose_traj.rescaled(pose_traj.time_scale * move.duration / pose_traj.duration)
     return pose_traj
 

@@ -26,7 +26,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Literal, get_args
 
 import numpy as np
 import pinocchio as pin
@@ -35,11 +34,10 @@ from ..errors import InvalidInput, LimitViolation
 from ..robot import Robot
 from ..trajectory import JointSamples
 from ..validation import FloatArray, as_positive_scalar, check_choice
+from .modes import CONTROL_LAWS, ControlLaw
 
-__all__ = ["AxisSimulator", "CONTROL_LAWS", "ControlLaw", "ControllerDiverged", "ControllerGains", "ControllerResult", "simulate_axes"]
+__all__ = ["AxisSimulator", "ControllerDiverged", "ControllerGains", "ControllerResult", "simulate_axes"]
 
-ControlLaw = Literal["computed_torque", "pid"]
-CONTROL_LAWS: tuple[str, ...] = get_args(ControlLaw)
 _MASS_REFRESH = 10  # controller periods between refreshes of diag M(q_d) (10 ms at 1 ms)
 _CHECK_EVERY = 10  # controller periods between divergence checks
 _MAX_OMEGA_DT = 0.5  # ω·dt above this: the discrete loop is no longer a sampled continuous one
@@ -62,7 +60,7 @@ class ControllerGains:
     ----------
     bandwidth : float
         Closed-loop natural frequency ``f``, Hz (``ω = 2πf``; default 10 Hz ≈ 63 rad/s);
-        ``ω·dt`` must stay ≤ 0.5 at the controller period ``dt``.
+        ``ω·period`` must stay ≤ 0.5 at the controller period.
     zeta : float
         Damping ratio, > 0 (1 = critically damped).
     ki_ratio : float
@@ -136,7 +134,7 @@ class ControllerResult:
         return f"ControllerResult({self.q.shape[0]} steps, dof={self.q.shape[1]}, max tracking error={worst:.3g})"
 
 
-def simulate_axes(robot: Robot, desired: JointSamples, gains: ControllerGains | None = None) -> ControllerResult:
+def simulate_axes(robot: Robot, desired: JointSamples, *, gains: ControllerGains | None = None) -> ControllerResult:
     """Track ``desired`` (uniform period) with the robot's rigid-body dynamics.
 
     Parameters
@@ -165,8 +163,8 @@ def simulate_axes(robot: Robot, desired: JointSamples, gains: ControllerGains | 
     --------
     >>> import numpy as np
     >>> from motionstack.joint import point_to_point
-    >>> from motionstack.robot import load
-    >>> arm = load("planar2r")
+    >>> from motionstack.robot import load_robot
+    >>> arm = load_robot("planar2r")
     >>> traj = point_to_point([0.0, 0.0], [0.5, -0.4], limits=arm.limits, law="quintic")
     >>> res = simulate_axes(arm, traj.sample(np.arange(0.0, traj.duration, 1e-3)))
     >>> bool(np.max(res.max_error) < 1e-2)
@@ -176,7 +174,7 @@ def simulate_axes(robot: Robot, desired: JointSamples, gains: ControllerGains | 
     if n < 2:
         _validated(robot, gains)
         return ControllerResult(desired.q.copy(), np.zeros_like(desired.q), np.zeros_like(desired.q))
-    return AxisSimulator(robot, gains, float(desired.t[1] - desired.t[0])).track(desired)
+    return AxisSimulator(robot, gains, period=float(desired.t[1] - desired.t[0])).track(desired)
 
 
 class AxisSimulator:
@@ -190,32 +188,33 @@ class AxisSimulator:
     ----------
     robot : Robot
         Needs a dynamic model.
-    gains : ControllerGains, optional
-        Law, bandwidth and divergence bound.
-    dt : float
+    gains : ControllerGains or None
+        Law, bandwidth and divergence bound (``None``: the defaults).
+    period : float
         The controller period, s.
 
     Raises
     ------
     InvalidInput
-        No dynamic model, bad gains, or a bandwidth too high for ``dt``.
+        No dynamic model, bad gains, or a bandwidth too high for ``period``.
 
     Examples
     --------
     >>> import numpy as np
     >>> from motionstack.joint import point_to_point
-    >>> from motionstack.robot import load
-    >>> arm = load("planar2r")
+    >>> from motionstack.robot import load_robot
+    >>> arm = load_robot("planar2r")
     >>> traj = point_to_point([0.0, 0.0], [0.5, -0.4], limits=arm.limits, law="quintic")
     >>> t = np.arange(0.0, 1.0, 1e-3)
-    >>> sim = AxisSimulator(arm, None, 1e-3)
+    >>> sim = AxisSimulator(arm, None, period=1e-3)
     >>> parts = [sim.track(traj.sample(t[i:i + 300])) for i in range(0, t.size, 300)]
     >>> bool(np.array_equal(np.concatenate([p.q for p in parts]), simulate_axes(arm, traj.sample(t)).q))
     True
     """
 
-    def __init__(self, robot: Robot, gains: ControllerGains | None, dt: float) -> None:
+    def __init__(self, robot: Robot, gains: ControllerGains | None, *, period: float) -> None:
         gains = _validated(robot, gains)
+        dt = period
         if not (isinstance(dt, (int, float)) and math.isfinite(dt) and dt > 0):
             raise InvalidInput("`desired` must be sampled at a uniform, positive period (the last step may be shorter)")
         omega = gains.omega
@@ -363,6 +362,6 @@ def _check(q_des: FloatArray, q: FloatArray, t: FloatArray, lo: int, hi: int, bo
     what = "became non-finite" if not np.isfinite(value) else f"tracking error {value:.3g} exceeds the bound {bound:g}"
     raise ControllerDiverged(
         f"the simulated axis controller diverged: joint {j + 1} {what} at t = {t[lo + i]:.4g} s "
-        "— use the computed-torque controller, lower the bandwidth, or slow the motion down",
+        "— use the computed_torque law, lower the bandwidth, or slow the motion down",
         time=float(t[lo + i]), joint=j + 1)
 

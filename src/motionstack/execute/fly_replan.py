@@ -20,7 +20,6 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Literal
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -32,12 +31,8 @@ from ..trajectory import JointSamples, Trajectory
 from ..validation import FloatArray, as_times
 from .timeline import Segment
 
-__all__ = ["FLY_MODES", "FlyMode", "FlyReplan", "TruncatedTrajectory", "replan_fly"]
+__all__ = ["FlyReplan", "TruncatedTrajectory", "replan_fly"]
 
-FlyMode = Literal["fastest", "superpose"]
-#: ``fastest``: re-plan a joint→joint MOVEFLY from the moving state when that ends earlier
-#: and holds the limits, else superpose; ``superpose``: always superpose.
-FLY_MODES: tuple[str, ...] = ("fastest", "superpose")
 
 _GAIN = 1e-6  # s: a re-plan must end at least this much earlier to be chosen
 _QUANTITIES = ("position", "velocity", "acceleration", "jerk")
@@ -92,15 +87,15 @@ class FlyReplan:
     saved: float
 
 
-def replan_fly(first: Segment, second: Segment, overlap: float, limits: JointLimits,
-               extra: Sequence[Constraint] = (), *, micro: float) -> FlyReplan | None:
+def replan_fly(first: Segment, second: Segment, overlap: float, limits: JointLimits, *,
+               extra: Sequence[Constraint] = (), micro_period: float) -> FlyReplan | None:
     """The second motion planned from the first one's state ``overlap`` s before its end, if better.
 
     Parameters
     ----------
     first, second : Segment
         Two consecutive joint motions, the first a MOVEFLY; ``second`` as planned on its
-        own (from ``first.q_end`` at rest to ``second.q_end``).
+        own (from ``first.q1`` at rest to ``second.q1``).
     overlap : float
         The superposition's overlap (:func:`~.timeline.fly_overlap`), s: the re-plan starts
         where the over-fly would.
@@ -108,7 +103,7 @@ def replan_fly(first: Segment, second: Segment, overlap: float, limits: JointLim
         The second motion's joint limits (with its speed/acceleration overrides).
     extra : sequence of Constraint
         Further constraints the re-planned motion must hold (the torques of a retiming run).
-    micro : float
+    micro_period : float
         The controller period, s: the limits are checked at these samples.
 
     Returns
@@ -124,13 +119,13 @@ def replan_fly(first: Segment, second: Segment, overlap: float, limits: JointLim
     s = first.traj.sample(np.array([cut]))
     q, qd, qdd = s.q[0], s.qd[0], s.qdd[0]
     try:
-        traj = point_to_point(q, second.q_end, limits=limits, law="double_s", v0=qd, a0=qdd)
+        traj = point_to_point(q, second.q1, limits=limits, law="double_s", v0=qd, a0=qdd)
     except MotionError:  # no state-to-state motion within the limits: superpose
         return None
     saved = second.duration - traj.duration
     if saved < _GAIN:
         return None
-    t = np.append(np.arange(0.0, traj.duration, micro), traj.duration)
+    t = np.append(np.arange(0.0, traj.duration, micro_period), traj.duration)
     samples = traj.sample(t)
     if find_violations(samples, limits, quantities=_QUANTITIES):
         return None

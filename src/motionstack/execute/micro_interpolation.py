@@ -1,9 +1,9 @@
-"""Micro-interpolation: from generator points (e.g. 10 ms) to the controller rate (e.g. 1 ms).
+"""Micro-interpolation: from generator points (e.g. every 10 ms) to the controller period (e.g. 1 ms).
 
-[Rocco, pp. 95–97]: the trajectory generator emits joint points at a fixed rate; the axis
-controllers need set-points at a faster one. We join the generator points with a cubic
+[Rocco, pp. 95–97]: the trajectory generator emits joint points at a fixed period; the axis
+controllers need set-points at a shorter one. We join the generator points with a cubic
 spline (continuous position, velocity and acceleration — the "continuous-acceleration
-scheme"), clamped to the given end velocities, and sample it at the controller rate.
+scheme"), clamped to the given end velocities, and sample it at the controller period.
 ``scipy.interpolate.CubicSpline`` computes the spline; it is held as a
 :class:`~motionstack.timing.PiecewisePolynomial`, so its peaks are exact
 (:func:`motionstack.timing.extrema.extrema`).
@@ -19,7 +19,7 @@ from scipy.interpolate import CubicSpline
 
 from ..errors import InvalidInput
 from ..timing import PiecewisePolynomial
-from ..trajectory import JointSamples
+from ..trajectory import JointSamples, TrajectoryResult
 from ..validation import FloatArray, as_float_array, as_positive_scalar
 
 __all__ = ["JointSpline", "MicroInterpolation", "micro_interpolate"]
@@ -37,8 +37,8 @@ class JointSpline(PiecewisePolynomial):
         Strictly increasing generator times, s (N ≥ 2).
     q : array_like, shape (N, dof)
         Joint points, rad (m for prismatic joints).
-    qd0, qd1 : array_like, shape (dof,), optional
-        Joint velocities at the first and last point (default: rest).
+    v0, v1 : array_like, shape (dof,), optional
+        Joint velocities at the first and last point, rad/s (m/s) (default: rest).
 
     Raises
     ------
@@ -47,14 +47,14 @@ class JointSpline(PiecewisePolynomial):
 
     Examples
     --------
-    >>> sp = JointSpline([0.0, 0.01, 0.02], [[0.0], [0.001], [0.002]], qd0=[0.1], qd1=[0.1])
+    >>> sp = JointSpline([0.0, 0.01, 0.02], [[0.0], [0.001], [0.002]], v0=[0.1], v1=[0.1])
     >>> round(float(sp.sample(0.005).qd[0, 0]), 12), sp.duration
     (0.1, 0.02)
     """
 
     __slots__ = ()
 
-    def __init__(self, t: ArrayLike, q: ArrayLike, *, qd0: ArrayLike | None = None, qd1: ArrayLike | None = None) -> None:
+    def __init__(self, t: ArrayLike, q: ArrayLike, *, v0: ArrayLike | None = None, v1: ArrayLike | None = None) -> None:
         t = as_float_array("t", t, ndim=1)
         q = as_float_array("q", q, ndim=2)
         if q.shape[0] != t.shape[0] or t.shape[0] < 2:
@@ -63,9 +63,9 @@ class JointSpline(PiecewisePolynomial):
             i = int(np.flatnonzero(np.diff(t) <= 0)[0])
             raise InvalidInput(f"generator times must increase: t[{i + 1}] = {t[i + 1]!r} ≤ t[{i}] = {t[i]!r}")
         dof = q.shape[1]
-        d0 = np.zeros(dof) if qd0 is None else as_float_array("qd0", qd0, ndim=1)
-        d1 = np.zeros(dof) if qd1 is None else as_float_array("qd1", qd1, ndim=1)
-        for name, d in (("qd0", d0), ("qd1", d1)):
+        d0 = np.zeros(dof) if v0 is None else as_float_array("v0", v0, ndim=1)
+        d1 = np.zeros(dof) if v1 is None else as_float_array("v1", v1, ndim=1)
+        for name, d in (("v0", d0), ("v1", d1)):
             if d.shape != (dof,):
                 raise InvalidInput(f"wrong argument size: `{name}` expected {dof} values, got {d.shape[0]}")
         spline = CubicSpline(t - t[0], q, axis=0, bc_type=((1, d0), (1, d1)))
@@ -77,8 +77,10 @@ class JointSpline(PiecewisePolynomial):
 
 
 @dataclass(frozen=True, slots=True, eq=False, repr=False)
-class MicroInterpolation:
+class MicroInterpolation(TrajectoryResult):
     """The micro-interpolating spline and its samples at the controller period.
+
+    A trajectory: ``duration``, ``dof`` and ``sample(t)`` are those of ``trajectory``.
 
     Attributes
     ----------
@@ -96,11 +98,11 @@ class MicroInterpolation:
 
     def __repr__(self) -> str:
         return (f"MicroInterpolation({len(self.samples)} samples every {self.period * 1e3:g} ms, "
-                f"duration={self.trajectory.duration:.6g} s, dof={self.trajectory.dof})")
+                f"duration={self.duration:.6g} s, dof={self.dof})")
 
 
 def micro_interpolate(t: ArrayLike, q: ArrayLike, *, period: float = 1e-3,
-                      qd0: ArrayLike | None = None, qd1: ArrayLike | None = None) -> MicroInterpolation:
+                      v0: ArrayLike | None = None, v1: ArrayLike | None = None) -> MicroInterpolation:
     """Spline the generator points and sample them every ``period`` seconds (end included).
 
     Parameters
@@ -109,13 +111,13 @@ def micro_interpolate(t: ArrayLike, q: ArrayLike, *, period: float = 1e-3,
         Generator times (N,), s, and joint points (N, dof).
     period : float
         Controller period, s (> 0).
-    qd0, qd1 : array_like, optional
-        End joint velocities (default: rest).
+    v0, v1 : array_like, optional
+        End joint velocities, rad/s (m/s) (default: rest).
 
     Returns
     -------
     MicroInterpolation
-        ``trajectory`` (the spline) and ``samples``.
+        A trajectory (that of ``trajectory``, the spline) with its ``samples``.
 
     Raises
     ------
@@ -124,12 +126,12 @@ def micro_interpolate(t: ArrayLike, q: ArrayLike, *, period: float = 1e-3,
 
     Examples
     --------
-    >>> mi = micro_interpolate([0.0, 0.01], [[0.0], [0.01]], qd0=[1.0], qd1=[1.0])
+    >>> mi = micro_interpolate([0.0, 0.01], [[0.0], [0.01]], v0=[1.0], v1=[1.0])
     >>> len(mi.samples), round(float(mi.samples.q[5, 0]), 12)
     (11, 0.005)
     """
     period = as_positive_scalar("period", period)
-    spline = JointSpline(t, q, qd0=qd0, qd1=qd1)
+    spline = JointSpline(t, q, v0=v0, v1=v1)
     n = int(np.floor(spline.duration / period + 1e-9))
     times: FloatArray = np.arange(n + 1) * period
     if times[-1] < spline.duration - 1e-12:

@@ -2,11 +2,12 @@
 
 The executor plans motions one instruction at a time; whenever enough of the timeline
 is final (no later motion can change it), :class:`RunStream` samples that stretch on the
-controller grid ``t_i = i·micro`` in chunks of at most ``chunk_samples`` samples, checks
+controller grid ``t_i = i·micro_period`` in chunks of at most ``chunk_samples`` samples, checks
 each chunk against the joint and torque limits, runs the axis-controller simulation on it
 (its state carried from chunk to chunk), and hands it to the sink — or keeps it, for a
-run without a sink. The summary figures (peak fractions of the limits, tracking error)
-are maxima over the chunks, so they equal those of one pass over the whole run; the
+run without a sink. The summary figures (the constraint report, reduced chunk by chunk by
+:class:`~motionstack.execute.run_report.ReportReducer`, and the tracking error) equal those
+of one pass over the whole run; the
 samples themselves are the same numbers (see :class:`~motionstack.execute.TimelineSampler`
 and :class:`~motionstack.execute.AxisSimulator`).
 
@@ -18,17 +19,20 @@ it is one chunk. ``settings.max_total_samples`` (when set) caps the total either
 from __future__ import annotations
 
 import math
+from functools import partial
 from typing import Any
 
 import numpy as np
 
 from ..budget import check_sample_budget
+from ..limits import ConstraintReport
 from ..program.instructions import SourceRef
 from ..robot import Robot
 from ..trajectory import JointSamples
 from ..validation import FloatArray
 from .controller import AxisSimulator, ControllerDiverged, ControllerResult
 from .results import RunChunk, Sink
+from .run_report import ReportReducer
 from .settings import ExecutionSettings
 from .timeline import Segment, TimelineSampler
 from .torque_retiming import effective_dynamics
@@ -83,30 +87,29 @@ class RunStream:
         self.sink = sink
         self.dof = int(q_init.shape[0])
         self.sampler = TimelineSampler(q_init, segments)
-        self.dynamics = effective_dynamics(settings.dynamics, robot)
-        self.constraints = run_constraints(limits, robot, torque=self.dynamics != "off")
+        self.dynamics = effective_dynamics(robot, settings.dynamics)
+        self.constraints = run_constraints(robot, limits)
         self.torque_hint = RETIME_TORQUE_HINT if self.dynamics == "retime" else CHECK_TORQUE_HINT
-        # 'off': torques are computed (for the outputs) and their peak reported, not checked
-        self.unchecked_torque = (np.asarray(limits.torque, dtype=float)
-                                 if self.dynamics == "off" and limits.torque is not None else None)
-        self.simulator = (AxisSimulator(robot, settings.gains, settings.micro)
+        # 'off': torques are evaluated (for the outputs and the report), not checked
+        self.unchecked = ("torque",) if self.dynamics == "off" else ()
+        self.simulator = (AxisSimulator(robot, settings.gains, period=settings.micro_period)
                           if robot.has_dynamics and settings.simulate else None)
         self.limit = total_sample_limit(settings, sink is not None)
         self.next_index = 0  # the first grid index not yet sampled
         self.count = 0
         self.end_time = 0.0
-        self.worst: dict[str, float] = {}
+        self.reducer = ReportReducer()
         self.max_error: FloatArray | None = None
         self.kept: list[RunChunk] = []
 
     def flush(self, until: float, fallback: SourceRef | None) -> None:
         """Sample every grid time before ``until`` (s): the timeline is final there."""
-        self._emit(int(math.floor(until / self.settings.micro + 1e-9)), None, fallback, finishing=False)
+        self._emit(int(math.floor(until / self.settings.micro_period + 1e-9)), None, fallback, finishing=False)
 
     def finish(self, end: float, fallback: SourceRef | None) -> None:
         """Sample the rest of the run, up to and including its ``end`` (s)."""
-        n = int(math.floor(end / self.settings.micro + 1e-9))
-        self._emit(n + 1, end if end - n * self.settings.micro > 1e-9 else None, fallback, finishing=True)
+        n = int(math.floor(end / self.settings.micro_period + 1e-9))
+        self._emit(n + 1, end if end - n * self.settings.micro_period > 1e-9 else None, fallback, finishing=True)
 
     def _emit(self, stop: int, extra_end: float | None, fallback: SourceRef | None, *, finishing: bool) -> None:
         if stop <= self.next_index and extra_end is None:
@@ -114,9 +117,9 @@ class RunStream:
         if self.limit is not None:
             total = self.count + max(stop - self.next_index, 0) + (extra_end is not None)
             check_sample_budget(total, dof=self.dof, max_samples=self.limit,
-                                what=f"the run ({'' if finishing else 'at least '}{total * self.settings.micro:.4g} s)",
+                                what=f"the run ({'' if finishing else 'at least '}{total * self.settings.micro_period:.4g} s)",
                                 hint=STREAM_HINT)
-        micro, step = self.settings.micro, self.settings.chunk_samples
+        micro, step = self.settings.micro_period, self.settings.chunk_samples
         while True:
             a = self.next_index
             b = max(a, min(stop, a + step))
@@ -133,18 +136,15 @@ class RunStream:
     def _chunk(self, t: FloatArray, fallback: SourceRef | None, *, whole: bool) -> None:
         timeline = self.sampler.sample(t)
         samples = timeline.samples
-        report = check_samples(self.constraints, timeline, self.segments, fallback, self.torque_hint)
+        report = check_samples(self.constraints, timeline, self.segments, fallback=fallback,
+                               torque_hint=self.torque_hint, unchecked=self.unchecked)
         if self.collision is not None:
             self.collision.check(timeline, self.segments, fallback)
-        for e in report.evaluations:
-            q = e.constraint.quantity
-            self.worst[q] = max(self.worst.get(q, -math.inf), e.worst)
+        # the position ratio is a distance to the range, not a fraction of a limit: checked, not reported
+        self.reducer.add(ConstraintReport(tuple(e for e in report.evaluations if e.constraint.quantity != "position")))
         torque = next((e.values for e in report.evaluations if e.constraint.quantity == "torque"), None)
         if torque is None and self.robot.has_dynamics:
             torque = self.robot.inverse_dynamics(samples.q, samples.qd, samples.qdd)
-            if self.unchecked_torque is not None and len(samples):
-                self.worst["torque"] = max(self.worst.get("torque", -math.inf),
-                                           float(np.max(np.abs(torque) / self.unchecked_torque)))
         controller = None
         if self.simulator is not None:
             if whole and len(samples) < 2:  # a run of one sample: nothing to track
@@ -155,7 +155,8 @@ class RunStream:
                     controller = self.simulator.track(samples)
                 except ControllerDiverged as exc:
                     k = min(int(np.searchsorted(samples.t, exc.time)), len(samples) - 1)
-                    raise locate(str(exc), exc.time, int(timeline.active[k]), self.segments, fallback) from None
+                    raise locate(str(exc), exc.time, int(timeline.active[k]), self.segments, fallback,
+                                 category=partial(ControllerDiverged, time=exc.time, joint=exc.joint)) from None
             err = controller.max_error
             self.max_error = err if self.max_error is None else np.maximum(self.max_error, err)
         self.count += len(samples)
@@ -167,13 +168,13 @@ class RunStream:
             self.sink(chunk)
 
     # -- the result ------------------------------------------------------------------
-    def peaks(self) -> dict[str, float | None]:
-        """Max over samples and joints of |q̇|, |q̈|, |τ| as fractions of the limits (None: no limit)."""
-        return {name: self.worst.get(name) for name in ("velocity", "acceleration", "torque")}
+    def report(self) -> ConstraintReport:
+        """The joint (and torque) limits over every sample delivered so far."""
+        return self.reducer.report()
 
     def tracking_error(self) -> dict[str, Any]:
-        """``per_joint`` max |q_d − q| and ``max`` (empty and None without a simulation)."""
-        per_joint = self.max_error.tolist() if self.max_error is not None else []
+        """``per_joint`` max |q_d − q| (joint 1 first) and ``max`` (empty and None without a simulation)."""
+        per_joint = tuple(self.max_error.tolist()) if self.max_error is not None else ()
         return {"per_joint": per_joint, "max": max(per_joint) if per_joint else None}
 
     def held(self) -> tuple[JointSamples | None, FloatArray | None, ControllerResult | None]:

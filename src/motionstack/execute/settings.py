@@ -7,30 +7,19 @@ from dataclasses import dataclass, field
 
 from ..budget import DEFAULT_MAX_SAMPLES
 from ..errors import InvalidInput
+from ..limits import CartesianLimits
 from ..validation import as_positive_scalar, check_choice
 from .controller import ControllerGains
-from .fly_replan import FLY_MODES, FlyMode
-from .torque_retiming import DYNAMICS_MODES, DynamicsMode
+from .modes import DYNAMICS_MODES, FLY_MODES, DynamicsMode, FlyMode
 
-__all__ = [
-    "DEFAULT_ANGULAR_ACCELERATION",
-    "DEFAULT_ANGULAR_SPEED",
-    "DEFAULT_LINEAR_ACCELERATION",
-    "DEFAULT_LINEAR_JERK",
-    "DEFAULT_LINEAR_SPEED",
-    "ExecutionSettings",
-]
+__all__ = ["DEFAULT_CARTESIAN_LIMITS", "ExecutionSettings"]
 
-#: Default ``$LIN_SPD``, m/s — one value for ``motionstack run`` (programs) and
-#: ``motionstack move`` (single Cartesian motions): a moderate industrial tool speed.
-DEFAULT_LINEAR_SPEED = 0.5
-#: Default linear acceleration of Cartesian motions, m/s² (``run`` and ``move``).
-DEFAULT_LINEAR_ACCELERATION = 2.0
-#: Default linear jerk of Cartesian motions in programs, m/s³ (double-S timing).
-DEFAULT_LINEAR_JERK = 20.0
-#: Default tool rotation speed and acceleration, rad/s and rad/s².
-DEFAULT_ANGULAR_SPEED = math.pi
-DEFAULT_ANGULAR_ACCELERATION = 4 * math.pi
+#: The default Cartesian limits of program motions — one set for ``motionstack run``
+#: (programs) and ``motionstack move`` (single Cartesian motions): ``$LIN_SPD`` 0.5 m/s (a
+#: moderate industrial tool speed), 2 m/s², 20 m/s³ (double-S timing), tool rotation π rad/s
+#: and 4π rad/s².
+DEFAULT_CARTESIAN_LIMITS = CartesianLimits(linear_velocity=0.5, linear_acceleration=2.0, linear_jerk=20.0,
+                                           angular_velocity=math.pi, angular_acceleration=4 * math.pi)
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -39,14 +28,15 @@ class ExecutionSettings:
 
     Attributes
     ----------
-    rate, micro : float
-        Generator and controller periods, s (10 ms and 1 ms; ``micro ≤ rate``).
-    linear_speed : float
-        Default ``$LIN_SPD``, m/s (:data:`DEFAULT_LINEAR_SPEED`, shared with ``move``).
-    linear_acceleration, linear_jerk : float
-        Cartesian acceleration and jerk limits, m/s², m/s³.
-    angular_speed, angular_acceleration : float
-        Tool rotation limits for Cartesian motions, rad/s, rad/s².
+    period, micro_period : float
+        Generator and controller periods, s (10 ms and 1 ms; ``micro_period ≤ period``).
+    cartesian : CartesianLimits
+        The Cartesian limits of LINEAR and CIRCULAR motions
+        (:data:`DEFAULT_CARTESIAN_LIMITS`, shared with ``move``): ``linear_velocity`` is
+        the default ``$LIN_SPD`` (m/s); the linear acceleration and jerk (m/s², m/s³) and
+        the tool rotation's velocity and acceleration (rad/s, rad/s²) are scaled by each
+        motion's overrides. The linear jerk and the angular limits must be given (a
+        program's motions are double-S and rotate the tool).
     jerk_factor : float
         Joint jerk limit ``= jerk_factor · acceleration`` when the robot gives none, 1/s
         (10 gives 0.1 s jerk phases: double-S joint moves).
@@ -91,23 +81,22 @@ class ExecutionSettings:
     Raises
     ------
     InvalidInput
-        A non-positive period or limit, ``micro > rate``, a negative ``hand_time``,
+        A non-positive period or limit, ``micro_period > period``, Cartesian limits
+        without a linear jerk or angular limits, a negative ``hand_time``,
         ``gains`` that is not a :class:`ControllerGains`, a sample count that is not
         a positive integer, or an unknown ``dynamics`` or ``fly_mode``.
 
     Examples
     --------
-    >>> ExecutionSettings(linear_speed=0.25, gains=ControllerGains(law="computed_torque")).gains.law
-    'computed_torque'
+    >>> from dataclasses import replace
+    >>> fast = ExecutionSettings(cartesian=replace(DEFAULT_CARTESIAN_LIMITS, linear_velocity=1.0))
+    >>> fast.cartesian.linear_velocity, fast.period, fast.micro_period
+    (1.0, 0.01, 0.001)
     """
 
-    rate: float = 0.01
-    micro: float = 0.001
-    linear_speed: float = DEFAULT_LINEAR_SPEED
-    linear_acceleration: float = DEFAULT_LINEAR_ACCELERATION
-    linear_jerk: float = DEFAULT_LINEAR_JERK
-    angular_speed: float = DEFAULT_ANGULAR_SPEED
-    angular_acceleration: float = DEFAULT_ANGULAR_ACCELERATION
+    period: float = 0.01
+    micro_period: float = 0.001
+    cartesian: CartesianLimits = DEFAULT_CARTESIAN_LIMITS
     jerk_factor: float = 10.0
     hand_time: float = 0.2
     simulate: bool = True
@@ -119,11 +108,19 @@ class ExecutionSettings:
     fly_mode: FlyMode = "fastest"
 
     def __post_init__(self) -> None:
-        for name in ("rate", "micro", "linear_speed", "linear_acceleration", "linear_jerk", "angular_speed",
-                     "angular_acceleration", "jerk_factor"):
+        for name in ("period", "micro_period", "jerk_factor"):
             object.__setattr__(self, name, as_positive_scalar(name, getattr(self, name)))
-        if self.micro > self.rate:
-            raise InvalidInput(f"`micro` = {self.micro!r} s must not exceed the generator `rate` = {self.rate!r} s")
+        if self.micro_period > self.period:
+            raise InvalidInput(f"`micro_period` = {self.micro_period!r} s must not exceed the generator "
+                               f"`period` = {self.period!r} s")
+        c = self.cartesian
+        if not isinstance(c, CartesianLimits):
+            raise InvalidInput(f"`cartesian` must be a CartesianLimits, got {type(c).__name__}")
+        missing = [n for n in ("linear_jerk", "angular_velocity", "angular_acceleration") if getattr(c, n) is None]
+        if missing:
+            raise InvalidInput(f"`cartesian` needs {', '.join(f'`{n}`' for n in missing)}: program motions are "
+                               "double-S and rotate the tool — give them, e.g. "
+                               "dataclasses.replace(DEFAULT_CARTESIAN_LIMITS, linear_velocity=…)")
         if not (isinstance(self.hand_time, (int, float)) and math.isfinite(self.hand_time) and self.hand_time >= 0):
             raise InvalidInput(f"`hand_time` must be a finite time ≥ 0 s, got {self.hand_time!r}")
         if not isinstance(self.simulate, bool):

@@ -15,9 +15,9 @@ from dataclasses import replace
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..errors import InvalidInput, MotionError, ProgramError
+from ..errors import InvalidInput, MotionError
 from ..limits import evaluate, joint_constraints
-from ..program.instructions import JointTarget, PoseTarget, SourceRef
+from ..program.instructions import JointTarget, PoseTarget
 from ..robot import Robot
 from ..trajectory import JointSamples
 from ..validation import FloatArray, as_float_array
@@ -30,7 +30,7 @@ __all__ = ["StartSpec", "start_configuration"]
 StartSpec = str | ArrayLike
 
 
-def start_configuration(robot: Robot, start: StartSpec,
+def start_configuration(robot: Robot, start: StartSpec, *,
                         positions: Mapping[str, PoseTarget | JointTarget] | None = None) -> FloatArray | None:
     """The joint configuration a run starts from, or ``None`` for ``'first'``.
 
@@ -56,10 +56,10 @@ def start_configuration(robot: Robot, start: StartSpec,
 
     Examples
     --------
-    >>> from motionstack.robot import load
-    >>> start_configuration(load("planar2r"), [0.1, 0.2]).tolist()
+    >>> from motionstack.robot import load_robot
+    >>> start_configuration(load_robot("planar2r"), [0.1, 0.2]).tolist()
     [0.1, 0.2]
-    >>> start_configuration(load("planar2r"), "first") is None
+    >>> start_configuration(load_robot("planar2r"), "first") is None
     True
     """
     positions = positions or {}
@@ -88,11 +88,9 @@ def _target_joints(robot: Robot, name: str, target: PoseTarget | JointTarget) ->
             raise InvalidInput(f"start position {name!r} has {q.size} joint values; {robot.name} has {robot.dof}")
         return q
     try:
-        return solve_ik(robot, np.asarray(target.T, dtype=float), target.config, np.asarray(robot.home, dtype=float),
-                        SourceRef(0, 0, "", None))
+        return solve_ik(robot, np.asarray(target.T, dtype=float), target.config, np.asarray(robot.home, dtype=float), None)
     except MotionError as exc:
-        why = exc.msg if isinstance(exc, ProgramError) else str(exc)
-        raise InvalidInput(f"start position {name!r} has no inverse kinematics solution: {why}") from None
+        raise InvalidInput(f"start position {name!r} has no inverse kinematics solution: {exc}") from None
 
 
 def _in_range(robot: Robot, q: FloatArray, what: str) -> FloatArray:

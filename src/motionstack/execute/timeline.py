@@ -20,18 +20,19 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ..cartesian import PoseTrajectory
 from ..errors import InvalidInput
 from ..limits import Constraint, JointLimits, evaluate, find_violations
 from ..program.instructions import SourceRef
 from ..trajectory import JointSamples, Trajectory
-from ..validation import FloatArray
+from ..validation import FloatArray, as_times
 
 if TYPE_CHECKING:
     from .torque_retiming import TorqueRetiming
 
-__all__ = ["Segment", "TimelineSampler", "TimelineSamples", "sample_timeline", "fly_overlap", "ramp_times"]
+__all__ = ["Segment", "Timeline", "TimelineSampler", "TimelineSamples", "sample_timeline", "fly_overlap", "ramp_times"]
 
 _RAMP_LEVEL = 0.98  # a ramp ends where the normalised speed first reaches 98 % of its peak
 _KINEMATIC = ("position", "velocity", "acceleration")  # the jerk of a superposed blend is not limited
@@ -42,8 +43,8 @@ _OVERLAP_HALVINGS = 6
 class Segment:
     """One planned motion on the program clock.
 
-    ``traj`` is a joint Trajectory on its own time ``[0, duration]`` from ``q_start`` to
-    ``q_end``; ``t0`` is when it starts on the program clock (s); ``source`` the program
+    ``traj`` is a joint Trajectory on its own time ``[0, duration]`` from ``q0`` to
+    ``q1`` (rad, m); ``t0`` is when it starts on the program clock (s); ``source`` the program
     line; ``kind`` 'joint', 'linear' or 'circular'; ``pose`` the pose trajectory a
     Cartesian segment follows (kept for a Cartesian over-fly); ``retimed`` how the
     motion was slowed down for the torque limits (``None``: as planned).
@@ -51,9 +52,9 @@ class Segment:
 
     t0: float
     traj: Trajectory
-    q_start: FloatArray
-    q_end: FloatArray
-    source: SourceRef
+    q0: FloatArray
+    q1: FloatArray
+    source: SourceRef | None
     kind: str
     fly: bool = False
     label: str = ""
@@ -71,7 +72,8 @@ class Segment:
         return self.t0 + self.duration
 
     def __repr__(self) -> str:
-        return (f"Segment({self.kind} {self.label!r}, line {self.source.line}, "
+        line = "" if self.source is None else f", line {self.source.line}"
+        return (f"Segment({self.kind} {self.label!r}{line}, "
                 f"t = {self.t0:.6g}–{self.t1:.6g} s{', fly' if self.fly else ''})")
 
 
@@ -114,10 +116,10 @@ def _ramps(traj: Trajectory, vlim: FloatArray) -> tuple[float, float]:
     return ramp_times(t, np.max(np.abs(traj.sample(t).qd) / vlim, axis=1))
 
 
-def fly_overlap(a: Segment, b: Segment, limits: JointLimits, extra: Sequence[Constraint] = ()) -> float:
+def fly_overlap(a: Segment, b: Segment, limits: JointLimits, *, extra: Sequence[Constraint] = ()) -> float:
     """How long segment ``b`` may overlap the end of ``a`` while the joint limits (and the
     ``extra`` constraints, e.g. the torque limits of a retiming run) hold, s."""
-    vlim = limits.velocity if limits.velocity is not None else np.ones_like(a.q_start)
+    vlim = limits.velocity if limits.velocity is not None else np.ones_like(a.q0)
     _, out_a = _ramps(a.traj, vlim)
     in_b, _ = _ramps(b.traj, vlim)
     overlap = min(out_a, in_b, 0.5 * a.duration, 0.5 * b.duration)
@@ -127,7 +129,7 @@ def fly_overlap(a: Segment, b: Segment, limits: JointLimits, extra: Sequence[Con
         t = np.linspace(0.0, overlap, 101)
         sa = a.traj.sample(a.duration - overlap + t)
         sb = b.traj.sample(t)
-        both = JointSamples(t, sa.q + sb.q - b.q_start, sa.qd + sb.qd, sa.qdd + sb.qdd, sa.qddd + sb.qddd)
+        both = JointSamples(t, sa.q + sb.q - b.q0, sa.qd + sb.qd, sa.qdd + sb.qdd, sa.qddd + sb.qddd)
         if not find_violations(both, limits, quantities=_KINEMATIC) and not (
                 extra and evaluate(tuple(extra), both).violations()):
             return overlap
@@ -193,13 +195,13 @@ class TimelineSampler:
             i1 = int(np.searchsorted(t, seg.t1, side="left"))
             if i1 > i0:
                 s = seg.traj.sample(t[i0:i1] - seg.t0)
-                q[i0:i1] += s.q - seg.q_start
+                q[i0:i1] += s.q - seg.q0
                 qd[i0:i1] += s.qd
                 qdd[i0:i1] += s.qdd
                 qddd[i0:i1] += s.qddd
                 active[i0:i1] = k
             if i1 < n:  # it ends within this block: its displacement is carried from sample i1 on
-                carried[1 + i1] += seg.q_end - seg.q_start
+                carried[1 + i1] += seg.q1 - seg.q0
                 self._carried.add(k)
         while self._open in self._carried:
             self._carried.discard(self._open)
@@ -230,3 +232,62 @@ def sample_timeline(q_init: FloatArray, segments: list[Segment], t: FloatArray) 
         The superposed joint states and the active segment per sample.
     """
     return TimelineSampler(q_init, segments).sample(np.asarray(t, dtype=float))
+
+
+class Timeline:
+    """A run's whole motion as a trajectory: its segments on the program clock, superposed.
+
+    ``sample(t)`` gives exactly the states the run was sampled, verified and simulated
+    at (:func:`sample_timeline`) at any times, not only on the controller grid: it is
+    vectorised (one pass per segment), takes the times in any order, and clamps times
+    outside ``[0, duration]`` to the start and end states.
+
+    Parameters
+    ----------
+    q_init : ndarray, shape (dof,)
+        The configuration before the first segment (rad, m).
+    segments : sequence of Segment
+        The planned motions, placed on the program clock.
+    duration : float
+        The run's end, s.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from motionstack.joint import point_to_point
+    >>> traj = point_to_point([0.0], [1.0], limits=None, law="quintic", duration=1.0)
+    >>> seg = Segment(0.5, traj, np.zeros(1), np.ones(1), SourceRef(1), "joint")
+    >>> run = Timeline(np.zeros(1), [seg], 2.0)
+    >>> run.sample([3.0, 1.0, -1.0]).q[:, 0].tolist()
+    [1.0, 0.5, 0.0]
+    """
+
+    __slots__ = ("_duration", "q_init", "segments")
+
+    def __init__(self, q_init: FloatArray, segments: Sequence[Segment], duration: float) -> None:
+        self.q_init = np.asarray(q_init, dtype=float)
+        self.segments = tuple(segments)
+        self._duration = float(duration)
+
+    @property
+    def duration(self) -> float:
+        """The run's end, s."""
+        return self._duration
+
+    @property
+    def dof(self) -> int:
+        """Number of joints."""
+        return int(self.q_init.shape[0])
+
+    def sample(self, t: ArrayLike) -> JointSamples:
+        """Joint states at times ``t`` (s, scalar or 1-D, any order), arrays of shape (N, dof)."""
+        times, _ = as_times("t", t)
+        clamped = np.clip(times, 0.0, self._duration)
+        order = np.argsort(clamped, kind="stable")
+        s = TimelineSampler(self.q_init, list(self.segments)).sample(clamped[order]).samples
+        back = np.empty_like(order)
+        back[order] = np.arange(order.shape[0])
+        return JointSamples(times, s.q[back], s.qd[back], s.qdd[back], s.qddd[back])
+
+    def __repr__(self) -> str:
+        return f"Timeline({len(self.segments)} segment(s), dof={self.dof}, duration={self._duration:.6g} s)"

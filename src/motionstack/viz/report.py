@@ -52,7 +52,7 @@ def _summary_section(result: Any, display: JointDisplay, limits: Any, extra: Map
     if events:
         rows.append(("motions", str(sum(1 for e in events if e[2] == "move_start"))))
         rows.append(("fly-bys", str(sum(1 for e in events if e[2] == "fly"))))
-    for name, value in (getattr(result, "peaks", None) or {}).items():
+    for name, value in _peak_fractions(result).items():
         rows.append((f"peak {name} (fraction of limit)", _fmt(value)))
     te = (getattr(result, "tracking_error", None) or {}).get("max")
     if te is not None:
@@ -65,6 +65,16 @@ def _summary_section(result: Any, display: JointDisplay, limits: Any, extra: Map
             if warnings else "<p class=\"note\">no warnings</p>")
     return (f"<section id=\"summary\"><h2>Summary</h2><div class=\"columns\"><div><table>{overview}</table>"
             f"<h2>Warnings</h2>{warn}</div><div>{per_joint}</div></div></section>")
+
+
+def _peak_fractions(result: Any) -> dict[str, float | None]:
+    """The largest fraction of its limit per quantity: from a result's ``report``
+    (:class:`~motionstack.limits.ConstraintReport`) or its ``peak_fractions`` mapping."""
+    report = getattr(result, "report", None)
+    if report is not None:
+        return {q: float(np.max(v)) if v.size else None for q, v in report.peak_fractions().items()
+                if q != "position"}
+    return dict(getattr(result, "peak_fractions", None) or {})
 
 
 def _peaks_table(result: Any, display: JointDisplay, limits: Any) -> str:
@@ -146,7 +156,8 @@ def write_report(
     result : RunResult or any object with ``samples``
         ``samples`` (``t``, ``q``, ``qd``, ``qdd``, ``qddd``; SI) is required; used when
         present: ``torque`` (N, dof) N·m, ``events`` (``t``, ``line``, ``kind``, ``detail``),
-        ``cycle_times`` (s), ``peaks`` ({name: fraction of limit}), ``tracking_error``
+        ``cycle_times`` (s), ``report`` (a ConstraintReport) or ``peak_fractions``
+        ({name: largest fraction of the limit}), ``tracking_error``
         ({"max": rad}) and ``warnings`` (list of str) — a
         :class:`motionstack.execute.RunResult`, or e.g. ``SimpleNamespace(samples=…)`` for
         a retimed path.

@@ -1,9 +1,9 @@
 """Following a Cartesian pose trajectory with a robot: the lower half of the controller chain.
 
-[Rocco, pp. 95–97]: the generator samples the pose trajectory at its rate (default 10 ms), each
+[Rocco, pp. 95–97]: the generator samples the pose trajectory at its period (default 10 ms), each
 sample is inverted (closed form, keeping the start's configuration branch, nearest by
 whole turns to the previous sample; numeric DLS seeded with the previous sample when the
-robot has no closed form), the joint points are micro-interpolated to the controller rate
+robot has no closed form), the joint points are micro-interpolated to the controller period
 (default 1 ms), and the result is verified: singularities (condition index below ε),
 branch flips and joint-limit crossings raise with the time; joint speeds above the limits
 slow the timing down (kinematic scaling, reported) or raise when ``strict``. Finally the
@@ -13,7 +13,7 @@ measured (FK of the controller samples against the path at the same instants).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Literal, get_args
 
 import numpy as np
@@ -23,11 +23,11 @@ from ..budget import check_sample_budget, sample_count
 from ..cartesian import PoseTrajectory, TimedPosePath, TimeScaledPose, TimeWarpedPose
 from ..dynamics import time_optimal
 from ..errors import InvalidInput, LimitViolation, Singularity, Unreachable
-from ..limits import JointDerivativeConstraint, joint_constraints
+from ..limits import ConstraintReport, JointDerivativeConstraint, evaluate, joint_constraints
 from ..robot import IKStatus, Robot
 from ..spatial import Configuration, pose_distance, pose_to_position
 from ..timing.extrema import extrema
-from ..trajectory import JointSamples
+from ..trajectory import JointSamples, TrajectoryResult
 from ..validation import FloatArray, as_positive_scalar, check_choice
 from .micro_interpolation import JointSpline, micro_interpolate
 
@@ -43,53 +43,65 @@ RETIME_METHODS: tuple[str, ...] = get_args(Retime)
 
 
 @dataclass(frozen=True, slots=True, eq=False, repr=False)
-class FollowResult:
-    """Joint motion that follows a pose trajectory.
+class FollowResult(TrajectoryResult):
+    """Joint motion that follows a pose trajectory: itself a trajectory (that of ``trajectory``).
+
+    ``duration``, ``dof`` and ``sample(t)`` are those of the micro-interpolating spline.
 
     Attributes
     ----------
-    t_generator, q_generator : (N,), (N, dof)
-        Generator-rate times (s) and inverted joint points (rad).
     trajectory : JointSpline
-        The micro-interpolating spline (a Trajectory).
+        The micro-interpolating spline through the generator points (a Trajectory).
+    t_generator, q_generator : (N,), (N, dof)
+        Generator-period times (s) and inverted joint points (rad).
     samples : JointSamples
-        Controller-rate joint samples.
+        Controller-period joint samples.
     time_scale : float
-        Uniform slow-down applied to the pose timing to respect the joint limits (1 = none).
+        Slow-down applied to the pose timing to respect the joint limits (1 = none).
     max_path_deviation : float
         Largest distance between FK of the controller samples and the path, m.
     max_orientation_deviation : float
         Largest rotation angle between them, rad.
-    peak_fraction : dict
-        Max over joints of the exact peak |q̇|, |q̈| of ``trajectory`` as a fraction of the
-        joint limits (``None`` for a quantity the robot has no limit for).
+    report : ConstraintReport
+        The joint velocity and acceleration limits evaluated on ``trajectory`` at the
+        controller samples and at the exact extrema of its pieces, so
+        ``report.peak_values()`` and ``report.peak_fractions()`` are the exact peaks per
+        joint; ``report.binding`` names the joint (from 1) closest to its limit.
     config : str or None
         The configuration branch followed (``None`` with numeric IK).
-    warnings : list of str
+    warnings : tuple of str
     """
 
+    trajectory: JointSpline
     t_generator: FloatArray
     q_generator: FloatArray
-    trajectory: JointSpline
     samples: JointSamples
     time_scale: float
     max_path_deviation: float
     max_orientation_deviation: float
-    peak_fraction: dict[str, float | None]
+    report: ConstraintReport
     config: str | None
-    warnings: list[str] = field(default_factory=list)
-
-    @property
-    def duration(self) -> float:
-        """Duration of the joint motion, s."""
-        return self.trajectory.duration
+    warnings: tuple[str, ...] = ()
 
     def __repr__(self) -> str:
-        peaks = ", ".join(f"{k}={'—' if v is None else f'{v:.3g}'}" for k, v in self.peak_fraction.items())
+        b = self.report.binding
         return (f"FollowResult(duration={self.duration:.6g} s, {len(self.samples)} samples, "
                 f"config={self.config!r}, time_scale={self.time_scale:.6g}, "
-                f"max_path_deviation={self.max_path_deviation:.3g} m, peaks of limit: {peaks}, "
-                f"{len(self.warnings)} warning(s))")
+                f"max_path_deviation={self.max_path_deviation:.3g} m, "
+                f"binding: {'—' if b is None else b.describe()}, {len(self.warnings)} warning(s))")
+
+
+def _exact_report(robot: Robot, spline: JointSpline, samples: JointSamples) -> ConstraintReport:
+    """The joint velocity and acceleration limits on ``samples`` and on the spline's exact extrema of q̇, q̈."""
+    cons = joint_constraints(robot.limits, quantities=("velocity", "acceleration"),
+                             units=tuple("rad" if j == "revolute" else "m" for j in robot.joint_types))
+    at = [np.concatenate([e.t_low, e.t_high]) for order in (1, 2) for e in (extrema(spline, order),)]
+    t_ext = np.clip(np.concatenate(at), 0.0, spline.duration)
+    ext = spline.sample(t_ext)
+    order = np.argsort(np.concatenate([samples.t, t_ext]), kind="stable")
+    both = JointSamples(*(np.concatenate([getattr(samples, f), getattr(ext, f)])[order]
+                          for f in ("t", "q", "qd", "qdd", "qddd")))
+    return evaluate(cons, both)
 
 
 def _pose_text(T: FloatArray) -> str:
@@ -97,24 +109,24 @@ def _pose_text(T: FloatArray) -> str:
     return f"(x, y, z) = {np.round(x[:3] * 1000, 3).tolist()} mm, (A, B, C) = {np.round(np.degrees(x[3:]), 3).tolist()}°"
 
 
-def _invert(robot: Robot, poses: FloatArray, t: FloatArray, q_start: FloatArray | None,
+def _invert(robot: Robot, poses: FloatArray, t: FloatArray, q0: FloatArray | None,
             config: str | None) -> tuple[FloatArray, str | None]:
     """Joint points for ``poses`` on one configuration branch, continuous in turns."""
     rev = np.array([jt == "revolute" for jt in robot.joint_types])
     solver = robot.closed_form
     if solver is None:
-        return _invert_numeric(robot, poses, t, q_start), None
-    if q_start is None:
-        robot.ik(poses[0], config).unwrap()  # fails fast, saying how far outside the workspace the start is
-    batch = robot.ik_batch(poses, near=q_start)
-    if q_start is not None:
-        cfg = robot.configuration(q_start)
+        return _invert_numeric(robot, poses, t, q0), None
+    if q0 is None:
+        robot.ik(poses[0], config=config).unwrap()  # fails fast, saying how far outside the workspace the start is
+    batch = robot.ik_batch(poses, near=q0)
+    if q0 is not None:
+        cfg = robot.configuration(q0)
         want = cfg if config is None else config
     else:
         asked = None if config is None else Configuration.parse(config)
         first = [b for b, c in enumerate(batch.configs) if batch.valid[0, b] and (asked is None or asked.matches(c))]
         if not first:
-            robot.ik(poses[0], config).unwrap()  # raises Unreachable saying how far outside the workspace
+            robot.ik(poses[0], config=config).unwrap()  # raises Unreachable saying how far outside the workspace
             raise Unreachable(f"the start pose {_pose_text(poses[0])} has no solution within the joint limits"
                               + ("" if config is None else f" in configuration '{config}'"))
         want = batch.configs[first[0]]
@@ -122,9 +134,9 @@ def _invert(robot: Robot, poses: FloatArray, t: FloatArray, q_start: FloatArray 
     cols = [b for b, c in enumerate(batch.configs) if wanted.matches(c)]
     if not cols:
         raise InvalidInput(f"configuration {want!r} matches none of {[str(c) for c in batch.configs]}")
-    if q_start is not None:
+    if q0 is not None:
         # the branch the start configuration lies on, among matching ones: the nearest at t=0
-        d0 = [np.linalg.norm(batch.q[0, b] - q_start) if batch.reachable[0, b] else np.inf for b in cols]
+        d0 = [np.linalg.norm(batch.q[0, b] - q0) if batch.reachable[0, b] else np.inf for b in cols]
         b = cols[int(np.argmin(d0))]
     else:
         b = next(c for c in cols if batch.valid[0, c])
@@ -182,18 +194,18 @@ def _check_joint_path(robot: Robot, q: FloatArray, t: FloatArray, poses: FloatAr
         )
 
 
-def _invert_numeric(robot: Robot, poses: FloatArray, t: FloatArray, q_start: FloatArray | None) -> FloatArray:
+def _invert_numeric(robot: Robot, poses: FloatArray, t: FloatArray, q0: FloatArray | None) -> FloatArray:
     """Sequential damped-least-squares IK, each sample seeded with the previous one (the
-    first with ``q_start``, with random restarts if that seed does not converge).
+    first with ``q0``, with random restarts if that seed does not converge).
 
     An arm whose task axes are positions only (a planar 2R arm: ``x, y``) cannot follow
     the orientation too: it is solved for the TCP position (``mode='position'``)."""
-    if q_start is None:
-        raise InvalidInput(f"{robot.name} has no closed-form IK: give `q_start` to seed the numeric solver")
+    if q0 is None:
+        raise InvalidInput(f"{robot.name} has no closed-form IK: give `q0` to seed the numeric solver")
     axes = robot.task_axes
     mode = "position" if axes is not None and set(axes) <= {"x", "y", "z"} else "pose"
     q = np.empty((poses.shape[0], robot.dof))
-    prev = np.asarray(q_start, dtype=float)
+    prev = np.asarray(q0, dtype=float)
     for i in range(poses.shape[0]):  # sequential by nature: each solve seeds the next
         res = robot.ik_numeric(poses[i], prev, restarts=0, mode=mode)
         if i == 0 and res.status is not IKStatus.CONVERGED:
@@ -209,15 +221,15 @@ def follow(
     robot: Robot,
     pose_trajectory: PoseTrajectory,
     *,
-    rate: float = 0.01,
-    micro: float = 0.001,
-    q_start: ArrayLike | None = None,
+    period: float = 0.01,
+    micro_period: float = 0.001,
+    q0: ArrayLike | None = None,
     config: str | None = None,
     singularity_eps: float = SINGULARITY_EPS,
     strict: bool = False,
     retime: Retime = "optimal",
 ) -> FollowResult:
-    """Invert a pose trajectory at the generator ``rate`` and micro-interpolate to ``micro``.
+    """Invert a pose trajectory every generator ``period`` and micro-interpolate to ``micro_period``.
 
     Parameters
     ----------
@@ -226,9 +238,9 @@ def follow(
     pose_trajectory : PoseTrajectory
         Any :class:`~motionstack.cartesian.PoseTrajectory`, e.g. from
         :func:`motionstack.cartesian.plan_pose_trajectory`.
-    rate, micro : float
-        Generator and controller periods, s (``micro`` ≤ ``rate``).
-    q_start : array_like, shape (dof,), optional
+    period, micro_period : float
+        Generator and controller periods, s (``micro_period`` ≤ ``period``).
+    q0 : array_like, shape (dof,), optional
         The configuration at the start (its branch is kept); default: the first solution
         of the start pose (in ``config`` if given).
     config : str, optional
@@ -249,13 +261,14 @@ def follow(
     Returns
     -------
     FollowResult
-        The generator points, the 1 ms spline and samples, the slow-down applied and the
-        deviation from the path.
+        A trajectory (the 1 ms spline) with the generator points, the controller samples,
+        the slow-down applied, the deviation from the path and the ``report`` of the joint
+        limits (exact peaks).
 
     Raises
     ------
     InvalidInput
-        Bad periods, ``q_start`` of the wrong size, no seed for numeric IK, not a pose trajectory.
+        Bad periods, ``q0`` of the wrong size, no seed for numeric IK, not a pose trajectory.
     Unreachable
         The path leaves the workspace (or numeric IK fails), with the time and pose.
     Singularity
@@ -267,27 +280,27 @@ def follow(
     --------
     >>> import numpy as np
     >>> from motionstack.cartesian import CartesianLimits, Line, SlerpInterpolation, plan_pose_trajectory
-    >>> from motionstack.robot import load
-    >>> puma = load("puma560")
+    >>> from motionstack.robot import load_robot
+    >>> puma = load_robot("puma560")
     >>> q0 = np.array([0.1, -0.6, 0.3, 0.2, 0.9, 0.1])
     >>> T0 = puma.fk(q0)
     >>> line = Line(T0[:3, 3], T0[:3, 3] + [0.1, 0.15, -0.1])
     >>> lim = CartesianLimits(linear_velocity=0.25, linear_acceleration=1.0, linear_jerk=10.0)
-    >>> res = follow(puma, plan_pose_trajectory(line, SlerpInterpolation(T0[:3, :3], T0[:3, :3]), lim), q_start=q0)
-    >>> res.max_path_deviation < 1e-6, res.config
-    (True, 'right down noflip')
+    >>> res = follow(puma, plan_pose_trajectory(line, SlerpInterpolation(T0[:3, :3], T0[:3, :3]), lim), q0=q0)
+    >>> res.max_path_deviation < 1e-6, res.config, res.sample([0.0, res.duration]).q.shape
+    (True, 'right down noflip', (2, 6))
     """
     if not isinstance(pose_trajectory, PoseTrajectory):
         raise InvalidInput(f"`pose_trajectory` must be a pose trajectory (duration, sample), "
                            f"got {type(pose_trajectory).__name__}")
-    rate = as_positive_scalar("rate", rate)
-    micro = as_positive_scalar("micro", micro)
+    period = as_positive_scalar("period", period)
+    micro_period = as_positive_scalar("micro_period", micro_period)
     check_choice("retime", retime, RETIME_METHODS)
-    if micro > rate:
-        raise InvalidInput(f"`micro` = {micro!r} s must not exceed the generator `rate` = {rate!r} s")
-    qs = None if q_start is None else np.asarray(q_start, dtype=float)
+    if micro_period > period:
+        raise InvalidInput(f"`micro_period` = {micro_period!r} s must not exceed the generator `period` = {period!r} s")
+    qs = None if q0 is None else np.asarray(q0, dtype=float)
     if qs is not None and qs.shape != (robot.dof,):
-        raise InvalidInput(f"wrong argument size: `q_start` expected {robot.dof} values, got {qs.shape}")
+        raise InvalidInput(f"wrong argument size: `q0` expected {robot.dof} values, got {qs.shape}")
     traj = pose_trajectory
     warnings: list[str] = []
     total_scale = 1.0
@@ -295,12 +308,12 @@ def follow(
                  if isinstance(c, JointDerivativeConstraint)]
     for _ in range(_MAX_RESCALES + 1):
         duration = traj.duration
-        for name, period in (("rate", rate), ("micro", micro)):  # before anything is allocated
-            check_sample_budget(sample_count(duration, period), dof=robot.dof,
-                                what=f"`{name}` = {period:.3g} s over the {duration:.4g} s motion",
-                                hint=f"use a longer `{name}` period")
+        for name, step in (("period", period), ("micro_period", micro_period)):  # before anything is allocated
+            check_sample_budget(sample_count(duration, step), dof=robot.dof,
+                                what=f"`{name}` = {step:.3g} s over the {duration:.4g} s motion",
+                                hint=f"use a longer `{name}`")
         # a fixed generator period; the last interval ends exactly at the end of the motion
-        t = np.arange(int(np.floor(duration / rate + 1e-9)) + 1) * rate
+        t = np.arange(int(np.floor(duration / period + 1e-9)) + 1) * period
         if duration - t[-1] > 1e-9 or t.shape[0] < 2:
             t = np.append(t, duration)
         ps = traj.sample(t)
@@ -311,7 +324,7 @@ def follow(
         J0 = robot.jacobian(q[[0, -1]])
         twist = np.concatenate([ps.velocity[[0, -1]], ps.angular_velocity[[0, -1]]], axis=1)
         qd_ends = np.einsum("nij,nj->ni", np.linalg.pinv(J0), twist)
-        micro_res = micro_interpolate(t, q, period=micro, qd0=qd_ends[0], qd1=qd_ends[1])
+        micro_res = micro_interpolate(t, q, period=micro_period, v0=qd_ends[0], v1=qd_ends[1])
         spline, samples = micro_res.trajectory, micro_res.samples
         # exact peaks of the spline's pieces, as ratios to the limits and the stretch they need
         ratios = {c.quantity: float(np.max(c.ratio_of_extrema(e.low, e.high)))  # signed bounds: per side
@@ -330,8 +343,7 @@ def follow(
             # points rounds the corners of the optimal s̈ steps and would overshoot them
             margin = joint_constraints(robot.limits.scaled(velocity=_RETIME_MARGIN, acceleration=_RETIME_MARGIN**2),
                                        quantities=("velocity", "acceleration"))
-            warp = time_optimal(spline, margin, grid=_RETIME_GRID, sd_start=(0.0, 1.0), sd_end=(0.0, 1.0),
-                                sd_max=1.0)
+            warp = time_optimal(spline, margin, grid=_RETIME_GRID, sd0=(0.0, 1.0), sd1=(0.0, 1.0), sd_max=1.0)
             traj = TimeWarpedPose(pose_trajectory, warp.trajectory)
             total_scale = traj.duration / before
             warnings.append(f"re-timed the path speed along the path ({before:.4g} s → {traj.duration:.4g} s, "
@@ -351,5 +363,6 @@ def follow(
     T_fk = robot.fk(samples.q)
     T_path = traj.sample(samples.t).poses
     d, ang = pose_distance(T_fk, T_path)
-    peak = {name: ratios.get(name) for name in ("velocity", "acceleration")}
-    return FollowResult(t, q, spline, samples, total_scale, float(np.max(d)), float(np.max(ang)), peak, cfg, warnings)
+    return FollowResult(trajectory=spline, t_generator=t, q_generator=q, samples=samples, time_scale=total_scale,
+                        max_path_deviation=float(np.max(d)), max_orientation_deviation=float(np.max(ang)),
+                        report=_exact_report(robot, spline, samples), config=cfg, warnings=tuple(warnings))
