@@ -59,7 +59,7 @@ NUMERIC = {
     "interpolate": ["--q", "--t", "--vmax", "--rate"],
     "fk": ["--q", "--base", "--tool"],
     "ik": ["--pose", "--seed", "--base"],
-    "move": ["--speed", "--blend", "--jerk", "--angular-speed"],  # --rate/--micro/--accel: the catalogue
+    "move": ["--speed", "--blend", "--jerk", "--angular-speed"],  # --period/--micro-period/--accel: the catalogue
     "mobile-plan": ["--from", "--to", "--vmax", "--yaw-rate", "--steering-rate", "--gains", "--wheelbase", "--period",
                     "--degree"],
     "mobile-track": ["--offset", "--gains", "--duration", "--wheelbase", "--seed", "--perturb"],
@@ -84,9 +84,9 @@ SIZES = [
                  id="interpolate-rate-1e12"),
     pytest.param([*BASE["move"], "--speed", "1e-9"],
                  id="move-speed-1e-9"),
-    pytest.param([*BASE["move"], "--micro", "1e-9"],
+    pytest.param([*BASE["move"], "--micro-period", "1e-9"],
                  id="move-micro-1e-9"),
-    pytest.param([*BASE["move"], "--micro", "4.7034090285874666e-70"], id="move-micro-4.7e-70"),
+    pytest.param([*BASE["move"], "--micro-period", "4.7034090285874666e-70"], id="move-micro-4.7e-70"),
     pytest.param([*BASE["move"], "--accel", "1e-12"],
                  marks=unbounded("execute (follow)", "--accel 1e-12 allocates unbounded samples"), id="move-accel-1e-12"),
     pytest.param(["run", "{tmp}/long.pdl", "--no-sim"], id="run-delay-1e12"),
