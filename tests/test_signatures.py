@@ -101,7 +101,7 @@ def _parameters(obj: object) -> list[inspect.Parameter]:
 
 def _is_samples_or_result(obj: object) -> bool:
     """Sample containers and results hold channels and figures, not options: their fields are data."""
-    return inspect.isclass(obj) and (obj.__name__.endswith(("JointSamples", "Result", "Report")) or
+    return inspect.isclass(obj) and (obj.__name__.endswith(("Samples", "Result", "Report")) or
                                      obj.__name__ in {"CartesianLimits"})
 
 

@@ -26,12 +26,15 @@ def lazy_exports(package: str, namespace: dict[str, Any],
     namespace : dict
         Its ``globals()``: a loaded name is stored there, so it is looked up only once.
     table : mapping of str to str
-        Public name → the submodule (relative to ``package``) that defines it.
+        Public name → the submodule (relative to ``package``) that defines it. A name that
+        is its own submodule and defines no such attribute (``"references": "references"``)
+        is the submodule itself: a public namespace of the package.
     """
 
     def __getattr__(name: str) -> Any:
         if name in table:
-            value = getattr(import_module(f".{table[name]}", package), name)
+            module = import_module(f".{table[name]}", package)
+            value = module if table[name] == name and not hasattr(module, name) else getattr(module, name)
             namespace[name] = value
             return value
         raise AttributeError(f"module {package!r} has no attribute {name!r}")

@@ -60,7 +60,7 @@ def total_sample_limit(settings: ExecutionSettings, streamed: bool) -> int | Non
 
 
 class RunStream:
-    """JointSamples, verifies, simulates and delivers the final part of a run's timeline.
+    """Samples, verifies, simulates and delivers the final part of a run's timeline.
 
     Parameters
     ----------
