@@ -20,8 +20,8 @@ import time
 import tracemalloc
 from pathlib import Path
 
-from motionstack.execute import ExecutionSettings, RunResult, run_program
-from motionstack.robot import Robot, load
+from motionstack.execute import ExecutionSettings, RunResult, run_program_file
+from motionstack.robot import Robot, load_robot
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples" / "programs"
 
@@ -33,9 +33,9 @@ def one_run(robot: Robot, cycles: int, simulate: bool = True) -> tuple[float, fl
     """Wall time (without tracing), traced peak memory (a second, traced run), motion time."""
 
     def go() -> RunResult:
-        return run_program(EXAMPLES / "pack.pdl", robot, positions=EXAMPLES / "pack_positions.yaml",
-                           io=EXAMPLES / "pack_io.yaml", cycles=cycles, settings=ExecutionSettings(simulate=simulate),
-                           start=START)
+        return run_program_file(robot, EXAMPLES / "pack.pdl", positions=EXAMPLES / "pack_positions.yaml",
+                                io=EXAMPLES / "pack_io.yaml", cycles=cycles, settings=ExecutionSettings(simulate=simulate),
+                                start=START)
 
     t0 = time.perf_counter()
     res = go()
@@ -77,7 +77,7 @@ def main() -> None:
     args = parser.parse_args()
     global START
     START = args.start
-    robot = load("puma560")
+    robot = load_robot("puma560")
     one_run(robot, 1)  # warm up imports and caches
     wall, peak, dur = one_run(robot, 10)
     rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024

@@ -13,7 +13,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from motionstack.execute import run_program
+from motionstack.execute import run_program_file
 from motionstack.robot import load_robot
 from motionstack.viz import animate, plot_run
 from motionstack.viz.report import write_report
@@ -28,7 +28,7 @@ def main() -> None:
     args = parser.parse_args()
     robot = load_robot("puma560")
     program = PROGRAMS / "pack.pdl"
-    result = run_program(program, robot, cycles=args.cycles)
+    result = run_program_file(robot, program, cycles=args.cycles)
     origins = robot.joint_origins          # q (M, dof) -> (M, dof + 1, 3): joints, then the TCP
     args.out.mkdir(parents=True, exist_ok=True)
     title = f"pack on {robot.name}, {args.cycles} cycle(s)"

@@ -9,9 +9,9 @@ from motionstack import InvalidInput, ProgramError
 from motionstack.budget import DEFAULT_MAX_SAMPLES
 from motionstack.execute import ExecutionSettings, run_program
 from motionstack.program import JointTarget, PoseTarget
-from motionstack.robot import load
+from motionstack.robot import load_robot
 
-PUMA = load("puma560")
+PUMA = load_robot("puma560")
 QA = np.array([0.0, -0.5, 0.3, 0.0, 0.8, 0.0])
 QB = np.array([0.5, -0.3, 0.2, 0.2, 0.9, 0.1])
 POS = {"a": JointTarget(QA, name="a"), "b": JointTarget(QB, name="b")}
@@ -20,7 +20,7 @@ CYCLE = "PROGRAM c\nVAR\n  a, b : JOINTPOS\nBEGIN CYCLE\n  MOVE TO a\n  MOVE TO 
 
 
 def _pdl(text, cycles=1, settings=NO_SIM, sink=None, positions=POS):
-    return run_program(text, PUMA, dialect="pdl2", positions=positions, cycles=cycles, settings=settings,
+    return run_program(PUMA, text, language="pdl2", positions=positions, cycles=cycles, settings=settings,
                        start="first", sink=sink)
 
 
@@ -34,7 +34,7 @@ def test_huge_delay_is_refused_before_sampling_with_line_and_column():
         _pdl("PROGRAM d\nVAR\n  a, b : JOINTPOS\nBEGIN\n  MOVE TO a\n  MOVE TO b\n  DELAY 1e15\nEND d\n")
     assert time.perf_counter() - t0 < 5
     msg = str(info.value)
-    assert info.value.line == 7 and info.value.column is not None
+    assert info.value.location.line == 7 and info.value.location.column is not None
     assert "holding still for 1e+12 s would need 1e+15 samples" in msg and "20,000,000" in msg and "--max-samples" in msg
     assert "\n" not in msg and len(msg) < 300
 
@@ -42,12 +42,12 @@ def test_huge_delay_is_refused_before_sampling_with_line_and_column():
 def test_al_with_duration_beyond_the_budget_is_refused_at_its_line():
     frames = {"A": PoseTarget(PUMA.fk(QA), name="A"), "C": PoseTarget(PUMA.fk(QB), name="C")}
     with pytest.raises(ProgramError) as info:
-        run_program("move ARM to A;\nmove ARM to C with duration = 1e6*seconds;\n", PUMA, positions=frames,
-                    dialect="al", settings=NO_SIM, start="first")
-    assert info.value.line == 2 and "a motion lasting 1e+06 s" in str(info.value) and "would need 1e+09" in str(info.value)
+        run_program(PUMA, "move ARM to A;\nmove ARM to C with duration = 1e6*seconds;\n", positions=frames,
+                    language="al", settings=NO_SIM, start="first")
+    assert info.value.location.line == 2 and "a motion lasting 1e+06 s" in str(info.value) and "would need 1e+09" in str(info.value)
     # within the budget the same statement runs (budget raised explicitly, motion kept short)
-    ok = run_program("move ARM to A;\nmove ARM to C with duration = 4*seconds;\n", PUMA, positions=frames,
-                     dialect="al", settings=ExecutionSettings(simulate=False, max_samples=5000), start="first")
+    ok = run_program(PUMA, "move ARM to A;\nmove ARM to C with duration = 4*seconds;\n", positions=frames,
+                     language="al", settings=ExecutionSettings(simulate=False, max_samples=5000), start="first")
     assert ok.duration == pytest.approx(4.0, abs=0.011)
 
 
@@ -58,7 +58,7 @@ def test_a_slow_cartesian_motion_is_refused_before_it_is_inverted():
         _pdl("PROGRAM l\nVAR\n  a, b : POSITION\nBEGIN\n  MOVE TO a\n  MOVE LINEAR TO b WITH $LIN_SPD = 1e-7\nEND l\n",
              positions=positions)
     assert time.perf_counter() - t0 < 5
-    assert info.value.line == 6 and "linear motion lasting" in str(info.value) and "$LIN_SPD" in str(info.value)
+    assert info.value.location.line == 6 and "linear motion lasting" in str(info.value) and "$LIN_SPD" in str(info.value)
 
 
 def test_motionless_cycle_is_refused_on_its_first_pass():
@@ -68,7 +68,7 @@ def test_motionless_cycle_is_refused_on_its_first_pass():
     assert time.perf_counter() - t0 < 5
     msg = str(info.value)
     assert "no motion and takes no time" in msg and "100,000,000 times" in msg and "first pass" in msg
-    assert info.value.line == 4 and info.value.column is not None
+    assert info.value.location.line == 4 and info.value.location.column is not None
     # a cycle that only reaches its own start pose (start 'first') moves no more than that
     with pytest.raises(ProgramError, match="no motion and takes no time"):
         _pdl("PROGRAM m\nVAR\n  a : JOINTPOS\nBEGIN CYCLE\n  MOVE TO a\nEND m\n", cycles=3)
@@ -105,10 +105,10 @@ def test_single_instructions_are_checked_even_when_streamed():
     with pytest.raises(ProgramError) as info:
         _pdl("PROGRAM d\nVAR\n  a, b : JOINTPOS\nBEGIN\n  MOVE TO a\n  MOVE TO b\n  DELAY 5000\nEND d\n", settings=small,
              sink=lambda c: None)
-    assert info.value.line == 7 and "holding still for 5 s" in str(info.value)
+    assert info.value.location.line == 7 and "holding still for 5 s" in str(info.value)
 
 
 def test_program_without_motion_carries_its_line():
     with pytest.raises(ProgramError) as info:
         _pdl("PROGRAM n\nBEGIN\n  DELAY 10\nEND n\n")
-    assert "makes no motion" in str(info.value) and info.value.line is not None and info.value.column is not None
+    assert "makes no motion" in str(info.value) and info.value.location.line is not None and info.value.location.column is not None

@@ -9,12 +9,12 @@ from typer.testing import CliRunner
 
 from motionstack import ProgramError
 from motionstack.cli import app, main
-from motionstack.execute import ExecutionSettings, run_program, sample_timeline
+from motionstack.execute import ExecutionSettings, run_program, run_program_file, sample_timeline
 from motionstack.program import JointTarget, PoseTarget
-from motionstack.robot import load
+from motionstack.robot import load_robot
 
 PROGRAMS = Path(__file__).resolve().parents[2] / "examples" / "programs"
-PUMA = load("puma560")
+PUMA = load_robot("puma560")
 NO_SIM = ExecutionSettings(simulate=False)
 QA = np.array([0.0, -0.5, 0.3, 0.0, 0.8, 0.0])
 QB = np.array([0.5, -0.3, 0.2, 0.2, 0.9, 0.1])
@@ -24,8 +24,8 @@ FRAMES = {"A": PoseTarget(PUMA.fk(QA), name="A"), "B": PoseTarget(PUMA.fk(QB), n
 
 
 def pack(io_file, cycles=1, settings=NO_SIM):
-    return run_program(PROGRAMS / "pack.pdl", PUMA, positions=PROGRAMS / "pack_positions.yaml",
-                       io=PROGRAMS / io_file, cycles=cycles, settings=settings, start="first")
+    return run_program_file(PUMA, PROGRAMS / "pack.pdl", positions=PROGRAMS / "pack_positions.yaml",
+                            io=PROGRAMS / io_file, cycles=cycles, settings=settings, start="first")
 
 
 def moves_to(result, name):
@@ -52,8 +52,8 @@ def test_pack_three_cycles_both_branches_with_controller():
     res = pack("pack_io.yaml", cycles=3, settings=ExecutionSettings())
     assert len(res.cycle_times) == 3 and sum(res.cycle_times) == pytest.approx(res.duration)
     assert [len(moves_to(res, n)) for n in ("table", "discard")] == [2, 1]
-    assert res.peaks["velocity"] <= 1 + 1e-9 and res.peaks["acceleration"] <= 1 + 1e-9
-    assert 0 < res.peaks["torque"] <= 1
+    assert res.peak_fraction("velocity") <= 1 + 1e-9 and res.peak_fraction("acceleration") <= 1 + 1e-9
+    assert 0 < res.peak_fraction("torque") <= 1
     assert res.tracking_error["max"] < 5e-3
     s = res.samples
     assert np.all(np.diff(s.t)[:-1] == pytest.approx(1e-3)) and np.diff(s.t)[-1] <= 1e-3 + 1e-12
@@ -70,8 +70,8 @@ def test_movefly_shortens_the_cycle_and_keeps_moving_at_the_fly_point(tmp_path):
     for move in ("MOVE", "MOVEFLY"):
         prog = tmp_path / f"{move.lower()}.pdl"
         prog.write_text("PROGRAM t\nVAR\n  a, b, c : JOINTPOS\nBEGIN\n" + body.format(move=move) + "END t\n")
-        results[move] = run_program(prog, PUMA, positions={"a": JointTarget(QA), "b": JointTarget(QB),
-                                                           "c": JointTarget(QC)}, settings=NO_SIM, start="first")
+        results[move] = run_program_file(PUMA, prog, positions={"a": JointTarget(QA), "b": JointTarget(QB),
+                                                                "c": JointTarget(QC)}, settings=NO_SIM, start="first")
     assert results["MOVEFLY"].duration < results["MOVE"].duration - 0.05
     fly = next(e for e in results["MOVEFLY"].events if e.kind == "fly")
     _, qd = state_at(results["MOVEFLY"], fly.t)
@@ -86,7 +86,7 @@ def test_with_speed_override_lengthens_joint_moves(tmp_path):
         prog = tmp_path / "ovr.pdl"
         prog.write_text(f"PROGRAM t\nVAR\n  a, c : JOINTPOS\nBEGIN\n  MOVE TO a\n  MOVE TO c{ovr}\nEND t\n")
         far = QA + np.array([2.0, 0, 0, 0, 0, 0])
-        res = run_program(prog, PUMA, positions={"a": JointTarget(QA), "c": JointTarget(far)}, settings=NO_SIM, start="first")
+        res = run_program_file(PUMA, prog, positions={"a": JointTarget(QA), "c": JointTarget(far)}, settings=NO_SIM, start="first")
         durations.append(res.segments[-1].duration)
     v, a = PUMA.limits.velocity[0], PUMA.limits.acceleration[0]
     j = a * NO_SIM.jerk_factor
@@ -96,16 +96,16 @@ def test_with_speed_override_lengthens_joint_moves(tmp_path):
 
 def test_al_duration_rules():
     """004 §5.7: total 6 s split between the segments; `where` fixes the first at 3 s."""
-    total = run_program("move ARM to A;\nmove ARM to C via B with duration = 6*seconds;\n", PUMA,
-                        positions=FRAMES, dialect="al", settings=NO_SIM, start="first")
+    total = run_program(PUMA, "move ARM to A;\nmove ARM to C via B with duration = 6*seconds;\n",
+                        positions=FRAMES, language="al", settings=NO_SIM, start="first")
     assert total.segments[-1].duration == pytest.approx(6.0)
-    first = run_program("move ARM to A;\nmove ARM to C via B where duration = 3*seconds;\n", PUMA,
-                        positions=FRAMES, dialect="al", settings=NO_SIM, start="first")
+    first = run_program(PUMA, "move ARM to A;\nmove ARM to C via B where duration = 3*seconds;\n",
+                        positions=FRAMES, language="al", settings=NO_SIM, start="first")
     seg = first.segments[-1]
     q, _ = state_at(first, seg.t0 + 3.0)
     np.testing.assert_allclose(PUMA.fk(q), FRAMES["B"].T, atol=1e-6)
-    linear = run_program("move ARM to A;\nmove ARM to C linearly with duration = 3*seconds;\n", PUMA,
-                         positions=FRAMES, dialect="al", settings=NO_SIM, start="first")
+    linear = run_program(PUMA, "move ARM to A;\nmove ARM to C linearly with duration = 3*seconds;\n",
+                         positions=FRAMES, language="al", settings=NO_SIM, start="first")
     assert linear.segments[-1].duration == pytest.approx(3.0, abs=0.011)
     assert linear.segments[-1].kind == "linear"
 
@@ -114,8 +114,8 @@ def test_every_example_program_runs():
     for prog in sorted(PROGRAMS.glob("*.pdl")) + sorted(PROGRAMS.glob("*.al")):
         positions = next((p for p in (PROGRAMS / f"{prog.stem}_positions.yaml",) if p.is_file()), None)
         io = PROGRAMS / f"{prog.stem}_io.yaml"
-        res = run_program(prog, PUMA, positions=positions, io=io if io.is_file() else None, settings=NO_SIM, start="first")
-        assert res.duration > 0 and res.peaks["velocity"] <= 1 + 1e-9, prog.name
+        res = run_program_file(PUMA, prog, positions=positions, io=io if io.is_file() else None, settings=NO_SIM, start="first")
+        assert res.duration > 0 and res.peak_fraction("velocity") <= 1 + 1e-9, prog.name
 
 
 def test_run_errors_carry_the_program_line(tmp_path):
@@ -124,13 +124,13 @@ def test_run_errors_carry_the_program_line(tmp_path):
     far = PUMA.fk(QA)
     far[:3, 3] = [3.0, 0.0, 0.0]
     with pytest.raises(ProgramError) as info:
-        run_program(prog, PUMA, positions={"a": JointTarget(QA), "far": PoseTarget(far)}, settings=NO_SIM, start="first")
-    assert info.value.line == 7 and "unreachable" in str(info.value)
+        run_program_file(PUMA, prog, positions={"a": JointTarget(QA), "far": PoseTarget(far)}, settings=NO_SIM, start="first")
+    assert info.value.location.line == 7 and "unreachable" in str(info.value)
     prog.write_text("PROGRAM t\nVAR\n  a, b : POSITION\nBEGIN\n  MOVE TO a\n  MOVE TO b\nEND t\n")
     with pytest.raises(ProgramError) as info:
-        run_program(prog, PUMA, positions={"a": PoseTarget(PUMA.fk(QA)), "b": PoseTarget(PUMA.fk(QB), config="S E W")},
-                    settings=NO_SIM, start="first")
-    assert info.value.line == 6 and "configuration" in str(info.value)
+        run_program_file(PUMA, prog, positions={"a": PoseTarget(PUMA.fk(QA)), "b": PoseTarget(PUMA.fk(QB), config="S E W")},
+                         settings=NO_SIM, start="first")
+    assert info.value.location.line == 6 and "configuration" in str(info.value)
 
 
 def test_cli_run_json_and_outputs(tmp_path):
@@ -139,8 +139,9 @@ def test_cli_run_json_and_outputs(tmp_path):
                                  "--cycles", "2", "--json", "--out", str(out), "--events", str(ev), "--plot", str(fig)])
     assert r.exit_code == 0, r.output
     payload = json.loads(r.stdout)
-    assert set(payload) == {"cycle_times", "duration", "events", "peaks", "tracking_error", "warnings"}
-    assert len(payload["cycle_times"]) == 2 and set(payload["peaks"]) == {"velocity", "acceleration", "torque"}
+    assert set(payload) == {"binding", "cycle_times", "duration", "events", "peak_fractions", "tracking_error",
+                            "warnings"}
+    assert len(payload["cycle_times"]) == 2 and set(payload["peak_fractions"]) == {"velocity", "acceleration", "torque"}
     kinds = {e["kind"] for e in payload["events"]}
     assert {"move_start", "move_end", "hand", "wait"} <= kinds
     assert all({"t", "line", "kind"} <= set(e) for e in payload["events"])
@@ -175,7 +176,7 @@ def test_cartesian_movefly_blends_in_the_plane_of_the_two_lines(tmp_path):
         prog = tmp_path / f"{move}.pdl"
         prog.write_text("PROGRAM t\nVAR\n  a, b, c : POSITION\nBEGIN\n  MOVE TO a\n"
                         f"  {move} LINEAR TO b\n  MOVE LINEAR TO c\nEND t\n")
-        results[move] = run_program(prog, PUMA, positions=frames, settings=NO_SIM, start="first")
+        results[move] = run_program_file(PUMA, prog, positions=frames, settings=NO_SIM, start="first")
     fly = results["MOVEFLY"]
     assert fly.duration < results["MOVE"].duration - 0.05
     ev = next(e for e in fly.events if e.kind == "fly")

@@ -2,7 +2,7 @@
 
 Mutations of the example programs (random bytes spliced in, lines deleted or repeated),
 deep nesting, huge numbers, unknown names, unicode and very long lines, through
-``load_program`` (text) and the interpreter. Also files: a directory, non-UTF-8 bytes, NUL.
+``parse`` (text) and the interpreter. Also files: a directory, non-UTF-8 bytes, NUL.
 """
 
 from __future__ import annotations
@@ -15,7 +15,7 @@ from hypothesis import strategies as st
 
 from motionstack.errors import MotionError, ProgramError
 from motionstack.io import load_positions, load_program
-from motionstack.program import SimulatedIO, interpret
+from motionstack.program import SimulatedIO, interpret, parse
 
 PDL = (PROGRAMS / "pack.pdl").read_text()
 AL = (PROGRAMS / "al_demo.al").read_text()
@@ -34,13 +34,14 @@ def _check(text: str, dialect: str) -> str:
 
     with bounded(what=f"{dialect} program of {len(text)} characters"):
         try:
-            prog = load_program(text, dialect, filename="fuzz")
+            prog = parse(text, language=dialect, filename="fuzz")
             for _ in interpret(prog, positions=POS[dialect], io=SimulatedIO.from_dict(IO), clock=clock, cycles=2,
                                joint_types=("revolute",) * 6):
                 pass
         except ProgramError as err:
             check_message(str(err).splitlines()[0])
-            assert err.line is not None and err.line >= 1 and err.column is not None and err.column >= 1, str(err)
+            where = err.location
+            assert where is not None and where.line >= 1 and where.column is not None and where.column >= 1, str(err)
             return "program error"
         except MotionError as err:
             check_message(str(err))

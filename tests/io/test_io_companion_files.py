@@ -8,14 +8,14 @@ import pytest
 
 from motionstack.cli import main
 from motionstack.errors import InvalidInput, ProgramError
-from motionstack.execute import ExecutionSettings, run_program
+from motionstack.execute import ExecutionSettings, run_program_file
 from motionstack.io import companion_files
 from motionstack.program import SimulatedIO
-from motionstack.robot import load
+from motionstack.robot import load_robot
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples" / "programs"
 NO_SIM = ExecutionSettings(simulate=False)
-PUMA = load("puma560")
+PUMA = load_robot("puma560")
 
 
 def pack_copy(tmp_path, *, io: bool) -> Path:
@@ -46,12 +46,12 @@ def test_the_rule_is_stem_positions_and_stem_io_beside_the_program(tmp_path):
 
 def test_run_program_finds_both_companions(tmp_path):
     with pytest.raises(ProgramError) as info:              # positions found, no I/O file: the wait never ends
-        run_program(pack_copy(tmp_path, io=False), PUMA, settings=NO_SIM)
+        run_program_file(PUMA, pack_copy(tmp_path, io=False), settings=NO_SIM)
     assert "no I/O file was given, so $DIN[1] always reads OFF — give one with `--io FILE`" in str(info.value)
-    assert info.value.line == 10
-    found = run_program(pack_copy(tmp_path, io=True), PUMA, settings=NO_SIM)
-    given = run_program(EXAMPLES / "pack.pdl", PUMA, positions=EXAMPLES / "pack_positions.yaml",
-                        io=EXAMPLES / "pack_io.yaml", settings=NO_SIM)
+    assert info.value.location.line == 10
+    found = run_program_file(PUMA, pack_copy(tmp_path, io=True), settings=NO_SIM)
+    given = run_program_file(PUMA, EXAMPLES / "pack.pdl", positions=EXAMPLES / "pack_positions.yaml",
+                             io=EXAMPLES / "pack_io.yaml", settings=NO_SIM)
     assert found.duration == pytest.approx(given.duration, rel=1e-12)
     assert len(found.samples) == len(given.samples)
 
@@ -59,9 +59,9 @@ def test_run_program_finds_both_companions(tmp_path):
 def test_explicit_arguments_win_over_companions(tmp_path):
     prog = pack_copy(tmp_path, io=True)
     with pytest.raises(ProgramError, match="no I/O file was given"):
-        run_program(prog, PUMA, io=SimulatedIO(), settings=NO_SIM)
+        run_program_file(PUMA, prog, io=SimulatedIO(), settings=NO_SIM)
     with pytest.raises(ProgramError, match=r"\$DIN\[1\] is not in the I/O data, so it always reads OFF"):
-        run_program(prog, PUMA, io={}, settings=NO_SIM)
+        run_program_file(PUMA, prog, io={}, settings=NO_SIM)
 
 
 def test_cli_run_finds_the_io_file_too(tmp_path, capsys):

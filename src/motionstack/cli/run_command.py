@@ -1,6 +1,6 @@
 """`motionstack run PROGRAM`: execute a robot program off-line and prove it feasible.
 
-The run is streamed (:func:`motionstack.execute.run_program` with a sink): samples are
+The run is streamed (:func:`motionstack.execute.run_program_file` with a sink): samples are
 verified, tracked and, with ``--out``, appended to the CSV a chunk at a time, so memory
 stays bounded however many cycles run. All outputs (``--out``, ``--events``, ``--plot``)
 are checked against each other and the inputs before anything runs, written into a
@@ -17,13 +17,14 @@ from __future__ import annotations
 import json
 from dataclasses import replace
 from pathlib import Path
-from typing import IO, TYPE_CHECKING, Annotated
+from typing import IO, TYPE_CHECKING, Annotated, get_args
 
 import typer
 from rich.console import Console
 from rich.table import Table
 
 from ..errors import InvalidInput
+from ..execute import ControlLaw, DynamicsMode, FlyMode  # the lazy facade: these load .modes only
 from .app import commands as new_commands
 from .robot_options import LimitsOpt, RobotOpt, TipOpt, UrdfOpt, joint_values, load_robot_options
 
@@ -40,9 +41,10 @@ __all__ = ["run"]
 
 commands = new_commands()
 
-_CONTROLLERS = ("computed-torque", "pid")
-_DYNAMICS = ("retime", "check", "off")
-_FLY = ("fastest", "superpose")
+# the library's own words (motionstack.execute.modes), so `--controller pid` is `law="pid"`
+_CONTROLLERS: tuple[str, ...] = get_args(ControlLaw)
+_DYNAMICS: tuple[str, ...] = get_args(DynamicsMode)
+_FLY: tuple[str, ...] = get_args(FlyMode)
 PLOT_POINTS = 50_000  # a long run's figure is drawn from at most about this many evenly spaced samples
 
 
@@ -136,7 +138,7 @@ def run(
     io: Annotated[Path | None, typer.Option("--io", help="simulated I/O file (inputs not listed read OFF)")] = None,
     scene: Annotated[Path | None, typer.Option("--scene", help="scene file (YAML, as for `motionstack plan`): check every 1 ms sample for collision with its obstacles; the scene's robot must be the run's robot, or the scene names none")] = None,
     cycles: Annotated[int, typer.Option("--cycles", help="repetitions of a BEGIN CYCLE body")] = 1,
-    dialect: Annotated[str | None, typer.Option("--dialect", help="pdl2 | al (default: by extension)")] = None,
+    language: Annotated[str | None, typer.Option("--language", help="program language: pdl2 | al (default: by the file's extension: .pdl, .pdl2, .al)")] = None,
     out: Annotated[Path | None, typer.Option("--out", help="write the 1 ms joint samples: .csv (streamed in chunks; deg and mm), .json, .npz, .parquet or .yaml (ROS JointTrajectory, SI)")] = None,
     events: Annotated[Path | None, typer.Option("--events", help="write the event log (JSON lines)")] = None,
     plot: Annotated[Path | None, typer.Option("--plot", help=f"write a figure (PNG/SVG/PDF; a long run is drawn from about {PLOT_POINTS:,} evenly spaced samples)")] = None,
@@ -146,16 +148,16 @@ def run(
     start: Annotated[str, typer.Option("--start", help="start pose: home | a position name | j1,…,jn (rad, m; deg, mm with --deg) | first (the first destination, no first motion)")] = "home",
     deg: Annotated[bool, typer.Option("--deg", help="--start values of revolute joints in degrees")] = False,
     mm: Annotated[bool, typer.Option("--mm", help="--start values of prismatic joints in mm")] = False,
-    controller: Annotated[str, typer.Option("--controller", help="axis controller: computed-torque | pid")] = "computed-torque",
+    controller: Annotated[str, typer.Option("--controller", help=f"axis controller law: {' | '.join(_CONTROLLERS)}")] = "computed_torque",
     bandwidth: Annotated[float, typer.Option("--bandwidth", help="controller bandwidth, Hz")] = 10.0,
-    dynamics: Annotated[str, typer.Option("--dynamics", help="torque limits: retime (slow a motion down where its torques would exceed them; a 'retime' event says by how much) | check (fail at the first excess) | off (no torque check); without dynamics or torque limits retime acts as check")] = "retime",
-    fly: Annotated[str, typer.Option("--fly", help="MOVEFLY between two joint moves: fastest (re-plan the second from the moving state where that ends earlier and holds the limits, else superpose) | superpose (the displacements add up); the 'fly' event's method says which")] = "fastest",
+    dynamics: Annotated[str, typer.Option("--dynamics", help=f"torque limits ({' | '.join(_DYNAMICS)}): retime (slow a motion down where its torques would exceed them; a 'retime' event says by how much) | check (fail at the first excess) | off (no torque check); without dynamics or torque limits retime acts as check")] = "retime",
+    fly: Annotated[str, typer.Option("--fly", help=f"MOVEFLY between two joint moves ({' | '.join(_FLY)}): fastest (re-plan the second from the moving state where that ends earlier and holds the limits, else superpose) | superpose (the displacements add up); the 'fly' event's method says which")] = "fastest",
     max_samples: Annotated[int | None, typer.Option("--max-samples", help="sample budget (default 20,000,000 samples of 1 ms): caps every wait and motion, and the whole run unless it is streamed with --out (then only when given)")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
 ) -> None:
     """Run PROGRAM on a robot model: trajectories, 1 ms samples, checks, controller simulation."""
     from ..budget import DEFAULT_MAX_SAMPLES
-    from ..execute import ControllerGains, ExecutionSettings, run_program
+    from ..execute import ControllerGains, ExecutionSettings, run_program_file
     from ..io import OutputSet, SampleTable, check_samples_path, companion_files, write_samples
     from ..validation import check_choice
 
@@ -180,7 +182,7 @@ def run(
         raise InvalidInput(f"`--report` {str(report)!r} must be an .html file")
     if animate is not None and animate.suffix.lower() not in (".gif", ".mp4"):
         raise InvalidInput(f"`--animate` {str(animate)!r} must be a .gif (or .mp4 with ffmpeg) file")
-    gains = ControllerGains(bandwidth=bandwidth, law=controller.replace("-", "_"))  # type: ignore[arg-type]
+    gains = ControllerGains(bandwidth=bandwidth, law=controller)  # type: ignore[arg-type]
     budget = DEFAULT_MAX_SAMPLES if max_samples is None else max_samples
     total = max_samples if max_samples is not None or out is not None else DEFAULT_MAX_SAMPLES
     settings = ExecutionSettings(simulate=not no_sim, gains=gains, max_samples=budget, max_total_samples=total,
@@ -191,9 +193,9 @@ def run(
     if scene is not None:
         from ..execute import CollisionWatch, read_run_scene
 
-        run_scene = read_run_scene(scene, arm, robot_name=robot if robot is not None or urdf is not None else "puma560",
+        run_scene = read_run_scene(arm, scene, robot_name=robot if robot is not None or urdf is not None else "puma560",
                                    urdf=urdf, tip=tip)
-        CollisionWatch(run_scene, arm)  # a scene for another robot is refused before anything runs
+        CollisionWatch(arm, run_scene)  # a scene for another robot is refused before anything runs
     with outputs as outs:  # written into staging; renamed onto the targets together at the end
         rows = _CsvRows(outs.path("--out"), arm.joint_types) if out_format == "csv" else None
         kept = _KeptSamples(points=None) if out is not None and out_format != "csv" else None
@@ -205,8 +207,8 @@ def run(
                 s(chunk)
 
         try:
-            result = run_program(program, arm, positions=pos_file, io=io_file, cycles=cycles, dialect=dialect,
-                                 settings=settings, start=q_start, sink=sink, scene=run_scene)
+            result = run_program_file(arm, program, language=language, positions=pos_file, io=io_file, cycles=cycles,
+                                      settings=settings, start=q_start, sink=sink, scene=run_scene)
         finally:
             if rows is not None:
                 rows.close()
@@ -251,9 +253,9 @@ def run(
     if retimed:
         added = sum(float(e.detail["seconds_added"]) for e in retimed)
         table.add_row("motions slowed for torque", f"{len(retimed)} (+{added:.3f} s)")
-    for name in ("velocity", "acceleration", "torque"):
-        value = result.peaks.get(name)
-        table.add_row(f"peak joint {name} (of limit)", "—" if value is None else f"{value:.3f}")
+    for name, value in summary["peak_fractions"].items():
+        table.add_row(f"peak joint {name} (fraction of limit)", "—" if value is None else f"{value:.3f}")
+    table.add_row("binding limit", result.binding_text())
     te = result.tracking_error["max"]
     table.add_row("max tracking error (mrad)", "—" if te is None else f"{te * 1e3:.4f}")
     table.add_row("controller samples", f"{result.sample_count} @ 1 ms")

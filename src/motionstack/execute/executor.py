@@ -3,11 +3,13 @@
 
 It consumes the interpreter's instructions one at a time (so ``IF $DIN[n]`` reads the I/O
 at the time the robot gets there), plans each motion from the configuration the previous
-one ends in (joint laws; Cartesian lines and arcs inverted at the generator rate), places
+one ends in (joint laws; Cartesian lines and arcs inverted every generator period), places
 it on the program clock (over-flying ``MOVEFLY`` segments), and samples, verifies and
 simulates the timeline chunk by chunk as it becomes final (:mod:`.run_stream`), so a long
-run needs bounded memory. Every problem found is reported as a
-:class:`~motionstack.ProgramError` at the program line that caused it.
+run needs bounded memory. Every problem found keeps its category (``LimitViolation``,
+``Unreachable``, ``InvalidInput``, …) and is also a :class:`~motionstack.ProgramError`
+located at the program line that caused it (:func:`motionstack.errors.located`); a motion
+from no program (a planned path) carries no location.
 
 Bounded time and memory (the sample budget, :mod:`motionstack.budget`): before anything
 is sampled, each ``DELAY``, I/O wait, motion and AL ``with duration`` is checked against
@@ -28,7 +30,7 @@ import numpy as np
 
 from ..budget import check_sample_budget, sample_count
 from ..cartesian import OverflownPoses, PoseTrajectory, TimedPosePath
-from ..errors import InvalidInput, MotionError, ProgramError
+from ..errors import InvalidInput, LimitViolation, MotionError, ProgramError
 from ..joint import point_to_point
 from ..limits import JointLimits, evaluate, joint_constraints
 from ..program import SimulatedIO
@@ -39,15 +41,15 @@ from ..validation import FloatArray
 from .cartesian_motion import plan_pose, pose_ramps
 from .collision_watch import CollisionWatch
 from .fly_replan import replan_fly
-from .follow import follow
 from .joint_vias import plan_joint_vias
 from .path_motion import PathMotion, path_waypoints, plan_path_segment
+from .pose_following import follow
 from .results import Event, RunResult, Sink
 from .run_stream import STREAM_HINT, RunStream, total_sample_limit
 from .settings import ExecutionSettings
 from .start import StartSpec, start_configuration
-from .targets import program_error, target_joints, target_label, target_pose
-from .timeline import Segment, fly_overlap
+from .targets import at_source, program_error, target_joints, target_label, target_pose
+from .timeline import Segment, Timeline, fly_overlap
 from .torque_retiming import RETIME_TARGET, effective_dynamics, retime_segment, torque_constraint
 from .verification import joint_units, missing_limits_message
 
@@ -91,17 +93,17 @@ class _Executor:
         self.warnings: list[str] = []
         self.pending_fly: Segment | None = None
         self.base_limits = robot.limits  # checked at the first motion, which needs them
-        retiming = effective_dynamics(settings.dynamics, robot) == "retime"
+        retiming = effective_dynamics(robot, settings.dynamics) == "retime"
         # a retiming run keeps the torques of an over-fly's superposition within the limits too
-        self.fly_extra = (torque_constraint(robot, RETIME_TARGET),) if retiming else ()
+        self.fly_extra = (torque_constraint(robot, fraction=RETIME_TARGET),) if retiming else ()
 
     # -- helpers ---------------------------------------------------------------------
     def clock(self) -> float:
         """The program time the interpreter sees, s."""
         return self.t_interp
 
-    def _event(self, kind: str, t: float, source: ins.SourceRef, **detail: Any) -> None:
-        self.events.append(Event(float(t), int(source.line), kind, detail))
+    def _event(self, kind: str, t: float, source: ins.SourceRef | None, **detail: Any) -> None:
+        self.events.append(Event(float(t), None if source is None else int(source.line), kind, detail))
 
     def _joint_limits(self, move: ins.Move | PathMotion) -> JointLimits:
         lim = self.base_limits
@@ -111,13 +113,13 @@ class _Executor:
                            velocity=lim.velocity * move.speed_override, acceleration=lim.acceleration * acc,
                            jerk=jerk * acc)
 
-    def _check_span(self, seconds: float, what: str, hint: str, source: ins.SourceRef) -> None:
+    def _check_span(self, seconds: float, what: str, hint: str, source: ins.SourceRef | None) -> None:
         """Refuse, before any sampling, a single stretch longer than the sample budget."""
         try:
-            check_sample_budget(sample_count(seconds, self.settings.micro), dof=self.robot.dof, what=what,
+            check_sample_budget(sample_count(seconds, self.settings.micro_period), dof=self.robot.dof, what=what,
                                 max_samples=self.settings.max_samples, hint=hint)
         except InvalidInput as exc:
-            raise program_error(str(exc), source) from None
+            raise at_source(exc, source)  # noqa: B904 - located() makes `exc` the cause
 
     def _cycle_start(self, instr: ins.CycleStart) -> None:
         """Refuse a motionless cycle, and a run whose cycles would exceed the budget."""
@@ -135,7 +137,7 @@ class _Executor:
             limit = total_sample_limit(self.settings, self.sink is not None)
             if first and self.cycles is not None and limit is not None:
                 period = self.t - begun
-                check_sample_budget(sample_count(begun + self.cycles * period, self.settings.micro),
+                check_sample_budget(sample_count(begun + self.cycles * period, self.settings.micro_period),
                                     dof=self.robot.dof, max_samples=limit,
                                     what=f"{self.cycles:,} cycles of {period:.4g} s",
                                     hint=STREAM_HINT)
@@ -144,10 +146,10 @@ class _Executor:
 
     def _maybe_flush(self) -> None:
         """Sample, verify and deliver the final part of the timeline once it fills a chunk."""
-        if self.first_source is None or self.q_init is None:
+        if self.moves == 0 or self.q_init is None:
             return  # until the first motion, a violation could not be located
         final = self.pending_fly.t0 if self.pending_fly is not None else self.t
-        if final - self.flushed >= self.settings.chunk_samples * self.settings.micro:
+        if final - self.flushed >= self.settings.chunk_samples * self.settings.micro_period:
             self.open_stream().flush(final, self.first_source)
             self.flushed = final
 
@@ -174,10 +176,8 @@ class _Executor:
         else:
             try:
                 self._other(instr)
-            except ProgramError:
-                raise
             except MotionError as exc:  # e.g. an I/O channel or a frame the simulated cell refuses
-                raise program_error(str(exc), instr.source) from exc
+                raise at_source(exc, instr.source)  # noqa: B904 - located() makes `exc` the cause
         self._maybe_flush()
 
     def _other(self, instr: ins.Instruction) -> None:
@@ -208,10 +208,10 @@ class _Executor:
             self._event("io", self.t, src, frame=instr.frame)
         self.t_interp = self.t
 
-    def _begin_motion(self, src: ins.SourceRef) -> None:
+    def _begin_motion(self, src: ins.SourceRef | None) -> None:
         self.moves += 1
         if self.base_limits.velocity is None or self.base_limits.acceleration is None:
-            raise program_error(missing_limits_message(self.robot), src)
+            raise program_error(missing_limits_message(self.robot), src, category=InvalidInput)
         if self.first_source is None:
             self.first_source = src
 
@@ -226,10 +226,8 @@ class _Executor:
             if seg is not None:
                 self._retime(seg, motion)
                 self._check_span(seg.duration, f"a path motion lasting {seg.duration:.4g} s", "speed it up", src)
-        except ProgramError:
-            raise
         except MotionError as exc:
-            raise program_error(str(exc), src) from exc
+            raise at_source(exc, src)  # noqa: B904 - located() makes `exc` the cause
         if seg is None:
             self._event("move_start", self.t, src, motion="path", target=motion.label)
             self._event("move_end", self.t, src, motion="path")
@@ -258,10 +256,8 @@ class _Executor:
             if seg is not None:
                 self._retime(seg, move)
                 self._check_span(seg.duration, f"a motion lasting {seg.duration:.4g} s", "speed it up", src)
-        except ProgramError:
-            raise
         except MotionError as exc:
-            raise program_error(str(exc), src) from exc
+            raise at_source(exc, src)  # noqa: B904 - located() makes `exc` the cause
         if seg is None:  # already there
             self._event("move_start", self.t, src, target=target_label(move.target))
             self._event("move_end", self.t, src, target=target_label(move.target))
@@ -279,14 +275,15 @@ class _Executor:
         t0 = self.t
         if self.pending_fly is not None:
             prev = self.pending_fly
-            overlap = fly_overlap(prev, seg, self.base_limits, self.fly_extra)
+            overlap = fly_overlap(prev, seg, self.base_limits, extra=self.fly_extra)
             again = None  # joint → joint: re-plan from the moving state where that is faster
             if (replan is not None and self.settings.fly_mode == "fastest" and prev.kind == seg.kind == "joint"
                     and seg.retimed is None and self.segments[-1] is prev):
-                again = replan_fly(prev, seg, overlap, replan, self.fly_extra, micro=self.settings.micro)
+                again = replan_fly(prev, seg, overlap, replan, extra=self.fly_extra,
+                                   micro_period=self.settings.micro_period)
             if again is not None:
-                prev.traj, prev.q_end = again.first, again.q_cut
-                seg.traj, seg.q_start = again.second, again.q_cut
+                prev.traj, prev.q1 = again.first, again.q_cut
+                seg.traj, seg.q0 = again.second, again.q_cut
                 t0 = prev.t1
                 self._event("fly", t0 + 0.5 * overlap, prev.source, overlap=round(overlap, 6), method="replan",
                             saved=round(again.saved, 6))
@@ -302,15 +299,15 @@ class _Executor:
         if not fly:
             self._event("move_end", seg.t1, src, motion=kind)
         self.t = seg.t1
-        self.q = seg.q_end
+        self.q = seg.q1
         self.pending_fly = seg if fly else None
         self.t_interp = t0 if advance else seg.t1
 
     def _retime(self, seg: Segment, move: ins.Move | PathMotion) -> None:
         """Slow ``seg`` down where its torques would exceed the limits (``dynamics='retime'``)."""
         lim = self._joint_limits(move) if seg.kind in ("joint", "path") else self.base_limits
-        res = retime_segment(seg, self.robot, lim, self.settings)
-        if res is not None and getattr(move, "duration", None) is not None:
+        if retime_segment(self.robot, seg, lim, self.settings) and getattr(move, "duration", None) is not None:
+            res = seg.retimed
             self.warnings.append(f"line {move.source.line}: the motion lasts {res.duration:.4g} s instead of the "
                                  f"{move.duration:.4g} s asked for: slowed down for joint {res.joint}'s torque limit")
 
@@ -321,21 +318,21 @@ class _Executor:
             q = target_joints(self.robot, np.zeros(self.robot.dof), target, move.source)
         elif isinstance(target, (ins.PoseTarget, ins.NearTarget)):
             T, cfg = target_pose(self.robot, np.zeros(self.robot.dof), target, move.source)
-            sols = self.robot.ik(T, cfg)
-            q = sols[0].q
+            q = self.robot.ik(T, config=cfg).unwrap()
         else:
             raise program_error("with start 'first' the first motion must go to an absolute position "
                                 "(JOINTPOS or POSITION) — or start from 'home'", move.source)
         return self._in_range(q, move.source)
 
-    def _in_range(self, q: FloatArray, source: ins.SourceRef) -> FloatArray:
+    def _in_range(self, q: FloatArray, source: ins.SourceRef | None) -> FloatArray:
         """``q`` if it lies within the joint range, else a located error (joint from 1)."""
         z = np.zeros((1, q.shape[0]))
         report = evaluate(joint_constraints(self.base_limits, quantities=("position",), units=joint_units(self.robot)),
                           JointSamples(np.zeros(1), q[None, :], z, z, z))
         v = report.first_violation()
         if v is not None:
-            raise program_error(f"the destination lies outside the joint range: {replace(v, time=None).describe()}", source)
+            raise program_error(f"the destination lies outside the joint range: {replace(v, time=None).describe()}",
+                                source, category=LimitViolation)
         return q
 
     def _plan(self, move: ins.Move) -> Segment | None:
@@ -364,7 +361,7 @@ class _Executor:
     def _follow(self, pose_traj: PoseTrajectory, q0: FloatArray, move: ins.Move,
                 source: ins.SourceRef | None = None) -> Segment:
         src = source or move.source
-        res = follow(self.robot, pose_traj, rate=self.settings.rate, micro=self.settings.micro, q_start=q0)
+        res = follow(self.robot, pose_traj, period=self.settings.period, micro_period=self.settings.micro_period, q0=q0)
         self.warnings += [f"line {src.line}: {w}" for w in res.warnings]
         seg = Segment(0.0, res.trajectory, q0, res.q_generator[-1], src, move.kind, move.fly, target_label(move.target))
         seg.pose = pose_traj if res.time_scale == 1.0 else None
@@ -380,7 +377,7 @@ class _Executor:
         if overlap <= 1e-4:
             return False
         combined = OverflownPoses(first, second, overlap)
-        seg = self._follow(combined, prev.q_start, move, source=prev.source)
+        seg = self._follow(combined, prev.q0, move, source=prev.source)
         scale = seg.duration / combined.duration
         seg.kind = prev.kind
         self._retime(seg, move)
@@ -401,18 +398,18 @@ class _Executor:
         if not move.fly:
             self._event("move_end", seg.t1, move.source, motion=move.kind)
         self.t = seg.t1
-        self.q = seg.q_end
+        self.q = seg.q1
         self.pending_fly = seg if move.fly else None
         self.t_interp = prev.t0 + when(combined.offset) if move.advance else seg.t1
         return True
 
 
 def execute_instructions(
-    instructions_factory: InstructionSource,
     robot: Robot,
-    io: SimulatedIO,
-    settings: ExecutionSettings | None = None,
+    instructions_factory: InstructionSource,
     *,
+    io: SimulatedIO | None = None,
+    settings: ExecutionSettings | None = None,
     start: StartSpec = "home",
     sink: Sink | None = None,
     cycles: int | None = None,
@@ -422,16 +419,17 @@ def execute_instructions(
 
     Parameters
     ----------
+    robot : Robot
+        Needs joint velocity and acceleration limits; torques and the controller
+        simulation need a dynamic model.
     instructions_factory : callable
         ``factory(clock)`` returns an iterable of motion instructions
         (:mod:`motionstack.program.instructions`, and :class:`~motionstack.execute.PathMotion`
         for planned joint paths); ``clock()`` is the program time (s) the interpreter
         should see when it asks for the next instruction.
-    robot : Robot
-        Needs joint velocity and acceleration limits; torques and the controller
-        simulation need a dynamic model.
-    io : SimulatedIO
-        The simulated digital I/O (inputs scripted, outputs logged).
+    io : SimulatedIO, optional
+        The simulated digital I/O (inputs scripted, outputs logged); default: a fresh one
+        whose inputs all read OFF.
     settings : ExecutionSettings, optional
         Periods, default Cartesian limits, the controller, the sample budget and the
         chunk size (default settings if omitted).
@@ -452,24 +450,30 @@ def execute_instructions(
     Returns
     -------
     RunResult
+        A trajectory (the run's timeline) with its samples, events, cycle times and the
+        ``report`` of the joint limits over every controller sample.
 
     Raises
     ------
-    ProgramError
-        Any planning, limit, tracking, I/O, budget or collision problem, with the program line and column.
+    MotionError
+        Any planning, limit, tracking, I/O, budget or collision problem keeps its class
+        (:class:`~motionstack.LimitViolation`, :class:`~motionstack.Unreachable`,
+        :class:`~motionstack.InvalidInput`, …) and is also a :class:`~motionstack.ProgramError`
+        whose ``location`` is the instruction's program line and column; an instruction
+        from no program (``source`` None) gives no location.
     InvalidInput
         A bad ``start`` or ``scene`` (or one for another robot), or cycles × samples beyond the budget.
 
     Examples
     --------
     >>> import numpy as np
-    >>> from motionstack.program import SimulatedIO, instructions as ins
-    >>> from motionstack.robot import load
-    >>> arm = load("puma560")
+    >>> from motionstack.program import instructions as ins
+    >>> from motionstack.robot import load_robot
+    >>> arm = load_robot("puma560")
     >>> go = ins.Move("joint", ins.JointTarget(np.array([0.2, -0.5, 0.4, 0.0, 0.6, 0.0])), ins.SourceRef(1))
-    >>> res = execute_instructions(lambda clock: [go], arm, SimulatedIO(), start=np.zeros(6))
-    >>> res.duration > 0, res.peaks["velocity"] <= 1.0
-    (True, True)
+    >>> res = execute_instructions(arm, lambda clock: [go], start=np.zeros(6))
+    >>> res.duration > 0, res.peak_fraction("velocity") <= 1.0, res.sample([0.0, res.duration]).q.shape
+    (True, True, (2, 6))
     """
     settings = ExecutionSettings() if settings is None else settings
     if not isinstance(settings, ExecutionSettings):
@@ -478,22 +482,27 @@ def execute_instructions(
         raise InvalidInput(f"`sink` must be a callable receiving RunChunk objects, got {type(sink).__name__}")
     if cycles is not None and (isinstance(cycles, bool) or not isinstance(cycles, int) or cycles < 1):
         raise InvalidInput(f"`cycles` must be a positive integer, got {cycles!r}")
-    collision = CollisionWatch(scene, robot) if scene is not None else None
+    collision = CollisionWatch(robot, scene) if scene is not None else None
+    io = SimulatedIO() if io is None else io
     ex = _Executor(robot, settings, io, start_configuration(robot, start), sink=sink, cycles=cycles, collision=collision)
     for instr in instructions_factory(ex.clock):
         ex.run(instr)
     if ex.moves == 0 or ex.q_init is None:
         if ex.first_instruction is not None:
             raise program_error("the program makes no motion", ex.first_instruction)
-        raise ProgramError("the program makes no motion", line=1, column=1)
+        raise ProgramError("the program makes no motion")
     end = max(ex.t, max((s.t1 for s in ex.segments), default=0.0))
     stream = ex.open_stream()
     stream.finish(end, ex.first_source)
     samples, torque, controller = stream.held()
     starts = ex.cycle_starts or [0.0]
-    cycle_times = [float(b - a) for a, b in zip(starts, [*starts[1:], end], strict=True)]
-    peaks = stream.peaks()
-    if stream.dynamics == "off" and (peaks["torque"] or 0.0) > 1.0 + 1e-9:
-        ex.warnings.append(f"torques were not checked (dynamics 'off'): they reach {peaks['torque']:.3g}× a limit")
-    return RunResult(samples, torque, controller, sorted(ex.events, key=lambda e: e.t), cycle_times, peaks,
-                     stream.tracking_error(), ex.warnings, ex.segments, stream.count, stream.end_time)
+    cycle_times = tuple(float(b - a) for a, b in zip(starts, [*starts[1:], end], strict=True))
+    report = stream.report()
+    tau = report.peak_fractions().get("torque")
+    if stream.dynamics == "off" and tau is not None and tau.size and float(np.max(tau)) > 1.0 + 1e-9:
+        ex.warnings.append(f"torques were not checked (dynamics 'off'): they reach {float(np.max(tau)):.3g}× a limit")
+    return RunResult(trajectory=Timeline(ex.q_init, ex.segments, stream.end_time), samples=samples, torque=torque,
+                     controller=controller, events=tuple(sorted(ex.events, key=lambda e: e.t)),
+                     cycle_times=cycle_times, report=report, tracking_error=stream.tracking_error(),
+                     warnings=tuple(ex.warnings), segments=tuple(ex.segments), sample_count=stream.count,
+                     joint_names=tuple(robot.joint_names))

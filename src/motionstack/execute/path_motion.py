@@ -10,7 +10,7 @@ axis-controller simulation, and (with a scene) checked for collision at every sa
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any, ClassVar
 
 import numpy as np
@@ -48,8 +48,10 @@ class PathMotion:
     waypoints : ndarray, shape (n, dof)
         Joint values, rad (m for prismatic joints); a :class:`~motionstack.plan.PlanResult`
         is accepted (its exact path).
-    source : SourceRef
-        Where errors and events point (line 1 by default).
+    source : SourceRef or None
+        The program statement the path runs for, where errors and events point; ``None``
+        (default) for a path from no program: its errors carry no location and its
+        events no line.
     speed_override, acc_override, dec_override : float
         Fractions of the joint velocity and acceleration limits, in (0, 1].
     label : str
@@ -67,7 +69,7 @@ class PathMotion:
     """
 
     waypoints: Any
-    source: SourceRef = field(default_factory=lambda: SourceRef(1))
+    source: SourceRef | None = None
     speed_override: float = 1.0
     acc_override: float = 1.0
     dec_override: float = 1.0
@@ -80,11 +82,12 @@ class PathMotion:
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, int | float) or not 0.0 < v <= 1.0:
                 raise InvalidInput(f"`{name}` must be a fraction in (0, 1], got {v!r}")
-        if not isinstance(self.source, SourceRef):
-            raise InvalidInput(f"`source` must be a SourceRef, got {type(self.source).__name__}")
+        if self.source is not None and not isinstance(self.source, SourceRef):
+            raise InvalidInput(f"`source` must be a SourceRef or None, got {type(self.source).__name__}")
 
     def __repr__(self) -> str:
-        return f"PathMotion({self.label!r}, {self.waypoints.shape[0]} waypoints, line {self.source.line})"
+        where = "" if self.source is None else f", line {self.source.line}"
+        return f"PathMotion({self.label!r}, {self.waypoints.shape[0]} waypoints{where})"
 
 
 def path_waypoints(robot: Robot, motion: PathMotion) -> FloatArray:
@@ -92,7 +95,7 @@ def path_waypoints(robot: Robot, motion: PathMotion) -> FloatArray:
     W = motion.waypoints
     if W.shape[1] != robot.dof:
         raise program_error(f"the planned path has {W.shape[1]} joint values per waypoint, {robot.name} has "
-                            f"{robot.dof} joints", motion.source)
+                            f"{robot.dof} joints", motion.source, category=InvalidInput)
     return W
 
 
@@ -103,9 +106,9 @@ def plan_path_segment(robot: Robot, q0: FloatArray, motion: PathMotion, limits: 
 
     Raises
     ------
-    ProgramError
+    InvalidInput
         The waypoints have the wrong number of joints, or the path does not start where
-        the robot stands (located at ``motion.source``).
+        the robot stands (also a located ProgramError when ``motion.source`` is given).
     """
     W = path_waypoints(robot, motion)
     gap = np.abs(W[0] - q0)
@@ -114,7 +117,7 @@ def plan_path_segment(robot: Robot, q0: FloatArray, motion: PathMotion, limits: 
         raise program_error(
             f"the planned path starts {gap[j]:.4g} {'rad' if robot.joint_types[j] == 'revolute' else 'm'} away from "
             f"where the robot stands (joint {j + 1}: {W[0, j]:.6g} against {q0[j]:.6g}) — plan from the robot's "
-            "configuration, or start the run at the path's first waypoint (start='first')", motion.source)
+            "configuration, or start the run at the path's first waypoint (start='first')", motion.source, category=InvalidInput)
     W = np.vstack([q0, W[1:]])
     if np.all(np.abs(W - q0) <= 1e-12):
         return None

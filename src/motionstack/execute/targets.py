@@ -2,11 +2,14 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from functools import partial
+
 import numpy as np
 from numpy.typing import ArrayLike
 from scipy.spatial.transform import Rotation, Slerp
 
-from ..errors import MotionError, ProgramError
+from ..errors import MotionError, ProgramError, Unreachable, located
 from ..program.instructions import (
     AwayTarget,
     JointDelta,
@@ -22,15 +25,21 @@ from ..program.instructions import (
 from ..robot import IKStatus, Robot
 from ..validation import FloatArray
 
-__all__ = ["program_error", "target_joints", "target_label", "target_pose"]
+__all__ = ["at_source", "program_error", "target_joints", "target_label", "target_pose"]
 
 
-def program_error(message: str, source: SourceRef) -> ProgramError:
-    """A :class:`ProgramError` located at ``source``."""
-    ctx = None
-    if source.text:
-        ctx = source.text + "\n" + " " * max(source.column - 1, 0) + "^"
-    return ProgramError(message, line=source.line, column=source.column, context=ctx, filename=source.filename)
+def at_source(error: MotionError, source: SourceRef | None) -> MotionError:
+    """``error`` located at ``source``: its own class and a :class:`ProgramError`
+    (:func:`motionstack.errors.located`); unchanged when ``source`` is ``None`` (a motion
+    from no program: no line is invented) or when it already carries a location."""
+    return error if source is None else located(error, source.location)
+
+
+def program_error(message: str, source: SourceRef | None, *,
+                  category: Callable[[str], MotionError] = ProgramError) -> MotionError:
+    """A ``category`` error (a :class:`ProgramError` by default) with ``message``, located at
+    ``source`` (:func:`at_source`: at no location when ``source`` is ``None``)."""
+    return at_source(category(message), source)
 
 
 def _translation(p: FloatArray) -> FloatArray:
@@ -39,7 +48,8 @@ def _translation(p: FloatArray) -> FloatArray:
     return T
 
 
-def target_pose(robot: Robot, q_now: FloatArray, target: Target, source: SourceRef) -> tuple[FloatArray, str | None]:
+def target_pose(robot: Robot, q_now: FloatArray, target: Target,
+                source: SourceRef | None) -> tuple[FloatArray, str | None]:
     """The TCP pose (world, 4×4) a target denotes, and its configuration string if any."""
     T_now = robot.fk(q_now)
     if isinstance(target, PoseTarget):
@@ -89,14 +99,14 @@ def target_pose(robot: Robot, q_now: FloatArray, target: Target, source: SourceR
     raise program_error(f"unsupported target {type(target).__name__}", source)
 
 
-def _joint_vector(robot: Robot, q: ArrayLike, source: SourceRef) -> FloatArray:
+def _joint_vector(robot: Robot, q: ArrayLike, source: SourceRef | None) -> FloatArray:
     q = np.asarray(q, dtype=float)
     if q.shape != (robot.dof,):
         raise program_error(f"a joint position for {robot.name} needs {robot.dof} values, got {q.size}", source)
     return q
 
 
-def target_joints(robot: Robot, q_now: FloatArray, target: Target, source: SourceRef) -> FloatArray:
+def target_joints(robot: Robot, q_now: FloatArray, target: Target, source: SourceRef | None) -> FloatArray:
     """The joint configuration a target denotes (IK nearest to ``q_now``, on the given or current branch)."""
     if isinstance(target, JointTarget):
         return _joint_vector(robot, target.q, source)
@@ -106,22 +116,27 @@ def target_joints(robot: Robot, q_now: FloatArray, target: Target, source: Sourc
     return solve_ik(robot, T, config, q_now, source)
 
 
-def solve_ik(robot: Robot, T: FloatArray, config: str | None, q_now: FloatArray, source: SourceRef) -> FloatArray:
+def solve_ik(robot: Robot, T: FloatArray, config: str | None, q_now: FloatArray,
+             source: SourceRef | None) -> FloatArray:
     """IK of ``T``: on ``config`` if given, else on the current branch (else any), nearest to ``q_now``."""
     if robot.closed_form is None:
         res = robot.ik_numeric(T, q_now)
         if res.status is not IKStatus.CONVERGED:
-            raise program_error(f"position unreachable: numeric IK residual {res.position_error:.3g} m", source)
+            raise program_error(f"position unreachable: numeric IK residual {res.position_error:.3g} m", source,
+                                category=Unreachable)
         return res.q
     try:
         if config is not None:
-            sols = robot.ik(T, config, near=q_now)
+            sols = robot.ik(T, config=config, near=q_now)
         else:
-            sols = robot.ik(T, str(robot.configuration(q_now)), near=q_now) or robot.ik(T, near=q_now)
+            sols = robot.ik(T, config=str(robot.configuration(q_now)), near=q_now)
+            if len(sols) == 0:
+                sols = robot.ik(T, near=q_now)
         sols.unwrap()  # none: raises Unreachable with the reason
     except MotionError as exc:
         what = f"configuration string '{config}' is satisfied by no IK branch: " if config else "position unreachable: "
-        raise program_error(what + str(exc), source) from exc
+        raise program_error(what + str(exc), source,
+                            category=partial(type(exc), result=exc.result)) from exc
     qs = np.stack([s.q for s in sols])
     return qs[int(np.argmin(np.linalg.norm(qs - q_now, axis=1)))]
 

@@ -9,9 +9,11 @@ the robot holds still, of the motion that brought it there).
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 
-from ..errors import ProgramError
+from ..errors import LimitViolation, MotionError, ProgramError
 from ..limits import Constraint, ConstraintReport, JointLimits, evaluate, joint_constraints
 from ..program.instructions import SourceRef
 from ..robot import Robot
@@ -36,8 +38,9 @@ def missing_limits_message(robot: Robot) -> str:
             f"(YAML {{{', '.join(f'{f}: [...]' for f in missing)}}}, one value per joint, SI)")
 
 
-def locate(message: str, t: float, active: int, segments: list[Segment], fallback: SourceRef | None) -> ProgramError:
-    """A :class:`ProgramError` for something found at time ``t`` (s), at a program line.
+def locate(message: str, t: float, active: int, segments: list[Segment], fallback: SourceRef | None, *,
+           category: Callable[[str], MotionError] = ProgramError) -> MotionError:
+    """A ``category`` error for something found at time ``t`` (s), at a program line.
 
     Parameters
     ----------
@@ -50,37 +53,42 @@ def locate(message: str, t: float, active: int, segments: list[Segment], fallbac
     segments : list of Segment
     fallback : SourceRef or None
         Where to point when no motion precedes ``t`` (the first motion of the program).
+    category : callable
+        Makes the error from the message: a :class:`~motionstack.MotionError` class
+        (:class:`~motionstack.LimitViolation` for a limit), :class:`ProgramError` by default.
 
     Returns
     -------
-    ProgramError
-        With line and column of the motion active at ``t``; while the robot holds still,
-        of the last motion that ended before ``t`` (else ``fallback``).
+    MotionError
+        Of ``category`` and also a :class:`ProgramError` with the line and column of the
+        motion active at ``t``; while the robot holds still, of the last motion that ended
+        before ``t`` (else ``fallback``). A motion from no program (a path run by
+        :func:`~motionstack.execute.execute_path`) gives no location.
     """
     if active >= 0:
-        return program_error(message, segments[active].source)
+        return program_error(message, segments[active].source, category=category)
     before = [s for s in segments if s.t1 <= t + 1e-9]
     where = f" (at t = {t:.4g} s, while holding still"
     if before:
-        return program_error(message + where + " after this motion)", before[-1].source)
+        return program_error(message + where + " after this motion)", before[-1].source, category=category)
     if fallback is not None:
-        return program_error(message + where + " before this motion)", fallback)
-    return ProgramError(message + where + ")")
+        return program_error(message + where + " before this motion)", fallback, category=category)
+    return category(message + where + ")")
 
 
-def verify_run(timeline: TimelineSamples, segments: list[Segment], limits: JointLimits, robot: Robot,
+def verify_run(robot: Robot, timeline: TimelineSamples, segments: list[Segment], limits: JointLimits, *,
                fallback: SourceRef | None = None) -> ConstraintReport:
     """Check every controller sample against the joint limits (and torques with dynamics).
 
     Parameters
     ----------
+    robot : Robot
+        Gives the torque constraint when it has a dynamic model, and joint units.
     timeline : TimelineSamples
         The 1 ms samples and the active segment per sample.
     segments : list of Segment
     limits : JointLimits
         The robot's limits (before any override).
-    robot : Robot
-        Gives the torque constraint when it has a dynamic model, and joint units.
     fallback : SourceRef, optional
         The program location used when a violation precedes every motion.
 
@@ -94,10 +102,10 @@ def verify_run(timeline: TimelineSamples, segments: list[Segment], limits: Joint
     ProgramError
         At the program line of the first violation in time (joint numbered from 1).
     """
-    return check_samples(run_constraints(limits, robot), timeline, segments, fallback)
+    return check_samples(run_constraints(robot, limits), timeline, segments, fallback=fallback)
 
 
-def run_constraints(limits: JointLimits, robot: Robot, *, torque: bool = True) -> tuple[Constraint, ...]:
+def run_constraints(robot: Robot, limits: JointLimits, *, torque: bool = True) -> tuple[Constraint, ...]:
     """Joint position, velocity, acceleration and (with a dynamic model, unless ``torque``
     is False) torque constraints."""
     quantities = ("position", "velocity", "acceleration", "torque") if torque else ("position", "velocity", "acceleration")
@@ -112,14 +120,21 @@ CHECK_TORQUE_HINT = (" — lower the speed/acceleration override of that motion,
 RETIME_TORQUE_HINT = " — lower the speed/acceleration override of that motion, or end the over-fly (MOVE instead of MOVEFLY)"
 
 
-def check_samples(constraints: tuple[Constraint, ...], timeline: TimelineSamples, segments: list[Segment],
-                  fallback: SourceRef | None = None, torque_hint: str = CHECK_TORQUE_HINT) -> ConstraintReport:
-    """:func:`verify_run` with the constraints built once (a streamed run checks chunk by chunk)."""
+def check_samples(constraints: tuple[Constraint, ...], timeline: TimelineSamples, segments: list[Segment], *,
+                  fallback: SourceRef | None = None, torque_hint: str = CHECK_TORQUE_HINT,
+                  unchecked: tuple[str, ...] = ()) -> ConstraintReport:
+    """:func:`verify_run` with the constraints built once (a streamed run checks chunk by chunk).
+
+    The constraints of the ``unchecked`` quantities (e.g. ``("torque",)`` under
+    ``dynamics='off'``) are evaluated for the report but raise nothing.
+    """
     samples, active = timeline.samples, timeline.active
     report = evaluate(constraints, samples)
-    v = report.first_violation()
+    found = [v for e in report.evaluations if e.constraint.quantity not in unchecked
+             for v in (e.violation(),) if v is not None]
+    v = min(found, key=lambda x: x.time) if found else None
     if v is not None:
         k = min(int(np.searchsorted(samples.t, v.time)), len(active) - 1)
         hint = torque_hint if v.quantity == "torque" else ""
-        raise locate(v.describe() + hint, float(v.time), int(active[k]), segments, fallback)
+        raise locate(v.describe() + hint, float(v.time), int(active[k]), segments, fallback, category=LimitViolation)
     return report
