@@ -18,7 +18,7 @@ import numpy as np
 from ..errors import InvalidInput
 from ..limits import JointLimits
 from ..plan import PlanResult, time_path
-from ..program.instructions import SourceRef
+from ..program import SourceRef
 from ..robot import Robot
 from ..validation import FloatArray, as_float_array
 from .targets import program_error

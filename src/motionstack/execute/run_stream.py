@@ -26,7 +26,7 @@ import numpy as np
 
 from ..budget import check_sample_budget
 from ..limits import ConstraintReport
-from ..program.instructions import SourceRef
+from ..program import SourceRef
 from ..robot import Robot
 from ..trajectory import JointSamples
 from ..validation import FloatArray

@@ -17,7 +17,7 @@ from numpy.typing import ArrayLike
 
 from ..errors import InvalidInput, MotionError
 from ..limits import evaluate, joint_constraints
-from ..program.instructions import JointTarget, PoseTarget
+from ..program import JointTarget, PoseTarget
 from ..robot import Robot
 from ..trajectory import JointSamples
 from ..validation import FloatArray, as_float_array

@@ -10,7 +10,7 @@ from numpy.typing import ArrayLike
 from scipy.spatial.transform import Rotation, Slerp
 
 from ..errors import MotionError, ProgramError, Unreachable, located
-from ..program.instructions import (
+from ..program import (
     AwayTarget,
     JointDelta,
     JointTarget,

@@ -25,7 +25,7 @@ from numpy.typing import ArrayLike
 from ..cartesian import PoseTrajectory
 from ..errors import InvalidInput
 from ..limits import Constraint, JointLimits, evaluate, find_violations
-from ..program.instructions import SourceRef
+from ..program import SourceRef
 from ..trajectory import JointSamples, Trajectory
 from ..validation import FloatArray, as_times
 

@@ -15,7 +15,7 @@ import numpy as np
 
 from ..errors import LimitViolation, MotionError, ProgramError
 from ..limits import Constraint, ConstraintReport, JointLimits, evaluate, joint_constraints
-from ..program.instructions import SourceRef
+from ..program import SourceRef
 from ..robot import Robot
 from .targets import program_error
 from .timeline import Segment, TimelineSamples

@@ -12,7 +12,7 @@ from __future__ import annotations
 import os
 from collections.abc import Mapping
 
-from ..program.simulated_io import SimulatedIO
+from ..program import SimulatedIO
 from .yaml_loader import read_yaml_file
 
 __all__ = ["load_io_script"]

@@ -17,8 +17,13 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import InvalidInput
-from ..program.instructions import JointTarget, PoseTarget
-from ..program.positions import NAME_PATTERN, format_position_entry, positions_from_dict
+from ..program import (
+    NAME_PATTERN,
+    JointTarget,
+    PoseTarget,
+    format_position_entry,
+    positions_from_dict,
+)
 from .atomic import atomic_write_text
 from .text_file import display_path, read_text_file
 from .yaml_loader import YamlDocument, load_yaml_document, load_yaml_text, read_yaml_file
