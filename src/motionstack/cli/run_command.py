@@ -25,6 +25,7 @@ from rich.table import Table
 
 from ..errors import InvalidInput
 from ..execute import ControlLaw, DynamicsMode, FlyMode  # the lazy facade: these load .modes only
+from ..program import LANGUAGES  # the lazy facade: the registry alone, no grammar
 from .app import commands as new_commands
 from .robot_options import LimitsOpt, RobotOpt, TipOpt, UrdfOpt, joint_values, load_robot_options
 
@@ -138,7 +139,7 @@ def run(
     io: Annotated[Path | None, typer.Option("--io", help="simulated I/O file (inputs not listed read OFF)")] = None,
     scene: Annotated[Path | None, typer.Option("--scene", help="scene file (YAML, as for `motionstack plan`): check every 1 ms sample for collision with its obstacles; the scene's robot must be the run's robot, or the scene names none")] = None,
     cycles: Annotated[int, typer.Option("--cycles", help="repetitions of a BEGIN CYCLE body")] = 1,
-    language: Annotated[str | None, typer.Option("--language", help="program language: pdl2 | al (default: by the file's extension: .pdl, .pdl2, .al)")] = None,
+    language: Annotated[str | None, typer.Option("--language", help="program language: " + " | ".join(f"{n} ({', '.join(lang.extensions)})" for n, lang in LANGUAGES.items()) + " (default: by the file's extension)")] = None,
     out: Annotated[Path | None, typer.Option("--out", help="write the 1 ms joint samples: .csv (streamed in chunks; deg and mm), .json, .npz, .parquet or .yaml (ROS JointTrajectory, SI)")] = None,
     events: Annotated[Path | None, typer.Option("--events", help="write the event log (JSON lines)")] = None,
     plot: Annotated[Path | None, typer.Option("--plot", help=f"write a figure (PNG/SVG/PDF; a long run is drawn from about {PLOT_POINTS:,} evenly spaced samples)")] = None,
