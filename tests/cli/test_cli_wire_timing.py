@@ -7,7 +7,7 @@ from cli_wire import fails_before_work, gif_frames, has_inline_plotly, run, stri
 from motionstack.io import read_samples
 from motionstack.joint import interpolate, point_to_point
 from motionstack.limits import JointLimits
-from motionstack.robot import load
+from motionstack.robot import load_robot
 
 PTP = ["ptp", "--q0", "0,0,0", "--q1", "90,-45,30", "--vmax", "90,60,120", "--amax", "300", "--jmax", "3000", "--deg"]
 
@@ -43,10 +43,10 @@ def test_ptp_csv_header_carries_the_units_of_a_robot(capsys, tmp_path):
     assert [j["unit"] for j in doc["joints"]] == ["deg", "deg", "mm", "deg"]
     assert doc["units"]["peak"]["velocity"] == ["deg/s", "deg/s", "mm/s", "deg/s"]
     table = read_samples(path)
-    assert table.joint_types == tuple(load("scara").joint_types)
+    assert table.joint_types == tuple(load_robot("scara").joint_types)
     assert table.q[-1] == pytest.approx([np.radians(30), np.radians(20), 0.150, np.radians(40)], abs=1e-9)
     assert header[-6:] == ["x_mm", "y_mm", "z_mm", "A_deg", "B_deg", "C_deg"]     # the TCP pose of each sample
-    np.testing.assert_allclose(table.tcp[:, :3], load("scara").fk(table.q)[:, :3, 3], atol=1e-9)
+    np.testing.assert_allclose(table.tcp[:, :3], load_robot("scara").fk(table.q)[:, :3, 3], atol=1e-9)
     # the robot's limits timed the move (no --vmax/--amax given) and hold
     assert max(max(v for v in doc["peak_ratio"][n] if v is not None) for n in ("velocity", "acceleration")) \
         == pytest.approx(1.0, abs=1e-9)
@@ -105,7 +105,7 @@ def test_interpolate_out_reads_back(capsys, tmp_path, ext):
     doc = strict(out)
     assert doc["samples_written"] == 401 and doc["units"]["knot_velocities"] == "deg/s"
     table = read_samples(path)
-    ref = interpolate(np.radians([[10, 0], [20, 5], [0, 40]]), "spline", times=[0, 2, 4]).sample(table.t)
+    ref = interpolate(np.radians([[10, 0], [20, 5], [0, 40]]), method="spline", times=[0, 2, 4]).sample(table.t)
     np.testing.assert_allclose(table.q, ref.q, atol=1e-9)
     np.testing.assert_allclose(table.qd, ref.qd, atol=1e-8)
     if ext == "csv":
