@@ -139,5 +139,5 @@ def test_public_signature_keeps_the_vocabulary(qualname, obj):
 
 def test_the_signature_test_sees_the_api():
     names = {q for q, _ in CALLABLES}
-    assert "motionstack.joint.point_to_point.point_to_point" in names
+    assert "motionstack.joint.point_to_point_motion.point_to_point" in names
     assert len(CALLABLES) > 300

@@ -28,13 +28,17 @@ _EXPORTS = {
     "ProgramLocation": "errors",
     "Singularity": "errors",
     "Unreachable": "errors",
+    "CartesianLimits": "limits",
     "JointLimits": "limits",
     "JointSamples": "trajectory",
+    "Samples": "trajectory",
     "Trajectory": "trajectory",
+    "TrajectoryResult": "trajectory",
 }
 
 __all__ = [
     "AssumedLimitsWarning",
+    "CartesianLimits",
     "InvalidInput",
     "JointLimits",
     "LimitViolation",
@@ -44,8 +48,10 @@ __all__ = [
     "ProgramError",
     "ProgramLocation",
     "JointSamples",
+    "Samples",
     "Singularity",
     "Trajectory",
+    "TrajectoryResult",
     "Unreachable",
     "__version__",
 ]
@@ -63,8 +69,8 @@ if TYPE_CHECKING:
         Singularity,
         Unreachable,
     )
-    from .limits import JointLimits
-    from .trajectory import JointSamples, Trajectory
+    from .limits import CartesianLimits, JointLimits
+    from .trajectory import JointSamples, Samples, Trajectory, TrajectoryResult
 
 
 __getattr__, __dir__ = lazy_exports(__name__, globals(), _EXPORTS)

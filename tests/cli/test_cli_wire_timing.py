@@ -81,15 +81,15 @@ def test_profile_out_and_titled_plot(capsys, tmp_path):
 
 def test_profile_title_has_units_and_duration(tmp_path, monkeypatch, capsys):
     seen = {}
-    import motionstack.viz.motion_figure as mf
+    import motionstack.viz as viz
 
-    real = mf.plot_motion_profile
+    real = viz.plot_motion_profile
 
     def spy(samples, path, **kw):
         seen.update(kw)
         real(samples, path, **kw)
 
-    monkeypatch.setattr(mf, "plot_motion_profile", spy)
+    monkeypatch.setattr(viz, "plot_motion_profile", spy)   # the CLI reads it from the package
     code, out, err = run(capsys, "profile", "double_s", "--q0", "0", "--q1", "90", "--vmax", "100", "--amax", "200",
                          "--jmax", "1000", "--deg", "--json", "--plot", tmp_path / "p.png")
     assert code == 0, err

@@ -21,7 +21,7 @@ from motionstack.limits import Binding, JointLimits, evaluate, joint_constraints
 from motionstack.program.instructions import JointTarget
 from motionstack.robot import load_robot
 from motionstack.timing import PiecewisePolynomial
-from motionstack.timing.extrema import extrema
+from motionstack.timing.piecewise_extrema import extrema
 from motionstack.trajectory import JointSamples, Trajectory
 
 PUMA = load_robot("puma560")

@@ -64,7 +64,7 @@ def test_zero_length_pieces_are_not_part_of_the_trajectory():
 
 
 def test_limit_violation_hint_without_times_does_not_say_omit_times():
-    from motionstack.timing.extrema import verify_limits
+    from motionstack.timing.piecewise_extrema import verify_limits
 
     traj = interpolate([0.0, 1.0], method="spline", times=[0.0, 1.0])
     with pytest.raises(LimitViolation, match="omit `times`"):

@@ -15,12 +15,12 @@ from motionstack.joint import interpolate
 from motionstack.trajectory import JointSamples
 from motionstack.viz.cartesian_figure import cartesian_move_figure, plot_cartesian_move
 from motionstack.viz.display_units import joint_display
-from motionstack.viz.event_marks import event_marks
+from motionstack.viz.event_overlay import event_marks
 from motionstack.viz.figure_output import pyplot
-from motionstack.viz.interpolation_figure import interpolation_figure, plot_interpolation
+from motionstack.viz.interpolation_plot import interpolation_figure, plot_interpolation
 from motionstack.viz.joint_panels import JOINT_LIMIT_PREFIX, limit_bounds
 from motionstack.viz.motion_figure import motion_profile_figure, plot_motion_profile
-from motionstack.viz.run_figure import plot_run, run_figure
+from motionstack.viz.run_plot import plot_run, run_figure
 
 DEG = 180.0 / np.pi
 REVOLUTE_PRISMATIC = ("revolute", "prismatic")

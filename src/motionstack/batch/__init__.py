@@ -6,9 +6,39 @@ the unfinished jobs. The command line (``motionstack batch``) supplies the execu
 runs one ``motionstack`` command in-process.
 """
 
-from .engine import Backend, BatchSummary, Executor, run_batch
-from .jobs import OUTPUT_OPTIONS, Job, read_jobs
-from .results import JobRecord, ResultsFile
+from __future__ import annotations
 
-__all__ = ["OUTPUT_OPTIONS", "Backend", "BatchSummary", "Executor", "Job", "JobRecord", "ResultsFile",
-           "read_jobs", "run_batch"]
+from typing import TYPE_CHECKING
+
+from ..lazy_exports import lazy_exports
+
+_EXPORTS = {
+    "Backend": "engine",
+    "BatchSummary": "engine",
+    "Executor": "engine",
+    "Job": "jobs",
+    "JobRecord": "results",
+    "OUTPUT_OPTIONS": "jobs",
+    "ResultsFile": "results",
+    "read_jobs": "jobs",
+    "run_batch": "engine",
+}
+
+__all__ = [
+    "Backend",
+    "BatchSummary",
+    "Executor",
+    "Job",
+    "JobRecord",
+    "OUTPUT_OPTIONS",
+    "ResultsFile",
+    "read_jobs",
+    "run_batch",
+]
+
+__getattr__, __dir__ = lazy_exports(__name__, globals(), _EXPORTS)
+
+if TYPE_CHECKING:  # the names as static analysers and the API docs see them
+    from .engine import Backend, BatchSummary, Executor, run_batch
+    from .jobs import OUTPUT_OPTIONS, Job, read_jobs
+    from .results import JobRecord, ResultsFile

@@ -20,8 +20,7 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import InvalidInput
-from ..io.text_file import display_path
-from ..io.yaml_loader import read_yaml_file
+from ..io import display_path, read_yaml_file
 
 __all__ = ["OUTPUT_OPTIONS", "Job", "read_jobs"]
 

@@ -20,7 +20,7 @@ from numpy.typing import ArrayLike
 
 from ..errors import InvalidInput, LimitViolation
 from ..limits import CartesianLimits, JointLimits, evaluate, tcp_constraints
-from ..timing.multi_axis import motion_spec, synchronize
+from ..timing import motion_spec, synchronize
 from ..trajectory import JointSamples, Trajectory
 from ..validation import as_positive_scalar, as_scalar, as_times
 from .orientation import OrientationInterpolator

@@ -198,7 +198,7 @@ def move(
             write_samples(outputs.path("--out"), table, angle_unit="deg" if deg else "rad",
                           length_unit="mm" if mm else "m")
         if plot is not None:
-            from ..viz.cartesian_figure import plot_cartesian_move
+            from ..viz import plot_cartesian_move
 
             ps = pose_traj.sample(np.linspace(0.0, pose_traj.duration * result.time_scale, 400) / result.time_scale)
             plot_cartesian_move(ps.position, ps.rotation, result.samples, outputs.path("--plot"),

@@ -33,7 +33,7 @@ from .parsing import DEG, parse_floats, per_joint
 if TYPE_CHECKING:
     import numpy as np
 
-    from ..joint.interpolated import InterpolatedTrajectory
+    from ..joint import InterpolatedTrajectory
 
 # numpy and the motion modules (joint, limits) are imported inside the functions that use them:
 # start-up cost (`motionstack CMD --help` does not wait for them).
@@ -210,8 +210,7 @@ def interpolate_command(
     """Interpolate knots with one of the multi-point methods [Rocco, pp. 63–82], [Niku, §5.5]."""
     import numpy as np
 
-    from ..joint import METHODS, interpolate
-    from ..joint.travel_time import TravelTimeResult, min_time_spline
+    from ..joint import METHODS, TravelTimeResult, interpolate, min_time_spline
     from ..limits import JointLimits
 
     if method not in METHODS:
@@ -273,7 +272,7 @@ def interpolate_command(
         if out:
             written = _write_samples(traj, outputs.path("--out"), rate, deg)
         if plot:
-            from ..viz.interpolation_figure import plot_interpolation
+            from ..viz import plot_interpolation
 
             plot_interpolation(traj, outputs.path("--plot"), unit=u, scale=unit, limits=limits,
                                title=f"{method}: {n} knots in {u}, {traj.duration:.4g} s")

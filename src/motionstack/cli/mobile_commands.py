@@ -186,7 +186,7 @@ def plan_command(
         if out:
             _csv(outputs.path("--out"), smp, deg)
         if plot:
-            from ..viz.mobile_figure import plot_mobile_plan
+            from ..viz import plot_mobile_plan
 
             plot_mobile_plan(smp, outputs.path("--plot"), wheelbase=getattr(m, "wheelbase", 0.3),
                              title=f"{model}: {start} → {goal} (m, {'deg' if deg else 'rad'})")
@@ -294,7 +294,7 @@ def track_command(
     s = res.summary()
     with outputs:
         if plot:
-            from ..viz.mobile_figure import plot_tracking
+            from ..viz import plot_tracking
 
             plot_tracking(res, outputs.path("--plot"), title=f"{model} tracking {ref.name} (m)")
         if report:

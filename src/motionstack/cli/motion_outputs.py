@@ -108,7 +108,7 @@ def motion_outputs(*, out: str | None = None, plot: str | None = None, report: s
     from ..io import OutputSet, check_samples_path
 
     if plot is not None:
-        from ..viz.figure_output import check_figure_path
+        from ..viz import check_figure_path
 
         try:
             check_figure_path(plot)

@@ -118,7 +118,7 @@ def planar3r_example_command(
                         "end_residuals": "m", "published": "as the fields above"}
     with outputs:
         if plot:
-            from ..viz.optimize_figure import plot_planar_example
+            from ..viz import plot_planar_example
 
             plot_planar_example(result, outputs.path("--plot"))
     _finish(result, payload, as_json, "planar 3R example [ZhaChen, §5.2]")
@@ -127,7 +127,7 @@ def planar3r_example_command(
 def _read_knots(path: str) -> dict[str, Any]:
     import numpy as np
 
-    from ..io.yaml_loader import read_yaml_file
+    from ..io import read_yaml_file
 
     data = read_yaml_file(path, "knots file").data
     if not isinstance(data, dict) or "knots" not in data:
@@ -186,7 +186,7 @@ def pose_command(
                                           starts=starts, seed=seed, maxiter=maxiter, progress=update)
     with outputs:
         if plot:
-            from ..viz.optimize_figure import plot_pose_optimization
+            from ..viz import plot_pose_optimization
 
             plot_pose_optimization(result, outputs.path("--plot"), title=f"{arm.name}: {objective} (m)")
     payload = {**_payload(result), "units": _units(_OBJECTIVE_UNITS.get(objective, "the objective's own unit"))}

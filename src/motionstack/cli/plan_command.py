@@ -228,7 +228,7 @@ def plan_command(
                         deg=deg, mm=mm, tcp=arm.fk(smp.q))
         if plot is not None:
             segments = _arm_segments(scene, res.path) if scene.is_arm and res.path is not None else None
-            from ..viz.plan_figure import plot_plan
+            from ..viz import plot_plan
 
             plot_plan(res, scene, outputs.path("--plot"), arm_segments=segments)
         if report is not None:

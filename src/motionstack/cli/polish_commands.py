@@ -49,7 +49,7 @@ polish_app = new_commands(name="polish", help="Robotic polishing [ZhaChen, §7]:
 def _read_csv(path: str, columns: tuple[str, ...], what: str, *, allow_missing: bool = False) -> np.ndarray:
     import numpy as np
 
-    from ..io.text_file import read_text_file
+    from ..io import read_text_file
 
     text = read_text_file(path, what)
     rows = list(csv.reader(text.splitlines()))
@@ -122,7 +122,7 @@ def fit_command(
     fit = fit_template(tpl, meas, weights=w, height=h, height_weight=wh, center=c)
     with outputs:
         if plot:
-            from ..viz.optimize_figure import plot_template_fit
+            from ..viz import plot_template_fit
 
             plot_template_fit(tpl, meas, fit, outputs.path("--plot"))
     payload = fit.as_dict()
@@ -221,7 +221,7 @@ def path_command(
             write_table(outputs.path("--out"), res.samples, joint_types=arm.joint_types, joint_names=arm.joint_names,
                         deg=deg, mm=mm, tcp=arm.fk(res.samples.q))
         if plot is not None:
-            from ..viz.motion_figure import plot_motion_profile
+            from ..viz import plot_motion_profile
 
             plot_motion_profile(res.samples, outputs.path("--plot"), joint_types=arm.joint_types,
                                 units=joint_units(arm.joint_types, deg=deg, mm=mm), limits=arm.limits,
@@ -250,7 +250,7 @@ def path_command(
 
 
 def _read_text_header(path: str) -> list[str]:
-    from ..io.text_file import read_text_file
+    from ..io import read_text_file
 
     first = read_text_file(path, "points file").splitlines()[:1]
     return [h.strip().lower() for h in first[0].split(",")] if first else []

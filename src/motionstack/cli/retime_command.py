@@ -178,7 +178,7 @@ def retime_command(
             write_table(outputs.path("--out"), smp, joint_types=robot.joint_types, joint_names=robot.joint_names,
                         tcp=robot.fk(smp.q))
         if plot is not None:
-            from ..viz.retime_figure import save_retime_figure
+            from ..viz import save_retime_figure
 
             fraction = None if limits.torque is None or torque is None else torque / limits.torque
             save_retime_figure(outputs.path("--plot"), res.s, res.sd, speed_limit_curves(res, limits, robot=dynamics),

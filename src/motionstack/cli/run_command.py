@@ -176,7 +176,7 @@ def run(
                         inputs=[program, pos_file, io_file, limits, urdf, scene])
     out_format = check_samples_path(out) if out is not None else None
     if plot is not None:
-        from ..viz.figure_output import check_figure_path
+        from ..viz import check_figure_path
 
         check_figure_path(plot)
     if report is not None and report.suffix.lower() not in (".html", ".htm"):
@@ -225,11 +225,11 @@ def run(
         title = f"{program.name} on {arm.name}, {cycles} cycle(s)"
         shown = figure.result(result) if figure is not None else None
         if plot is not None:
-            from ..viz.run_figure import plot_run
+            from ..viz import plot_run
 
             plot_run(shown, outs.path("--plot"), title=title, limits=arm.limits, joint_types=arm.joint_types)
         if report is not None:
-            from ..viz.report import write_report
+            from ..viz import write_report
 
             write_report(outs.path("--report"), shown, title=title, program_text=program.read_text(encoding="utf-8"),
                          program_name=program.name, limits=arm.limits, joint_types=arm.joint_types,

@@ -19,7 +19,7 @@ from rich.console import Console
 from rich.table import Table
 
 from ..errors import InvalidInput, LimitWarning
-from ..timing.sync_modes import POINT_TO_POINT_SYNC, PointToPointSync
+from ..timing import POINT_TO_POINT_SYNC, PointToPointSync
 from .app import commands as new_commands
 from .motion_outputs import (
     AnimateFramesOpt,
@@ -41,7 +41,7 @@ from .robot_options import LimitsOpt, RobotOpt, TipOpt, UrdfOpt, load_robot_opti
 if TYPE_CHECKING:
     import numpy as np
 
-    from ..joint.point_to_point import PointToPoint
+    from ..joint import PointToPoint
     from ..limits import JointLimits
     from ..robot import Robot
 
@@ -78,7 +78,7 @@ def _limits(dof: int, vmax: np.ndarray | None, amax: np.ndarray | None, jmax: np
 def _run(law: str, q0: np.ndarray, q1: np.ndarray, v0: np.ndarray | None, v1: np.ndarray | None,
          a0: np.ndarray | None, a1: np.ndarray | None, duration: float | None, lim: JointLimits | None,
          factor: float | np.ndarray, sync: PointToPointSync = "phase") -> PointToPoint:
-    from ..joint.point_to_point import point_to_point
+    from ..joint import point_to_point
 
     def scaled(x: np.ndarray | None) -> np.ndarray | None:
         return None if x is None else x * factor
@@ -97,7 +97,7 @@ def _run(law: str, q0: np.ndarray, q1: np.ndarray, v0: np.ndarray | None, v1: np
 def _plot(traj: PointToPoint, path: Path, units: list[str], title: str, labels: list[str] | None = None) -> None:
     import numpy as np
 
-    from ..viz.motion_figure import plot_motion_profile
+    from ..viz import plot_motion_profile
 
     t = np.linspace(0.0, traj.duration, 1001)
     plot_motion_profile(traj.sample(t), path, title=title, units=units, limits=traj.limits, joint_labels=labels)

@@ -28,6 +28,8 @@ The names load on first use (:mod:`motionstack.lazy_exports`): importing the pac
 compiles nothing until a name is used.
 """
 
+from __future__ import annotations
+
 from typing import TYPE_CHECKING
 
 from ..lazy_exports import lazy_exports
@@ -72,7 +74,9 @@ __all__ = [
     "time_optimal",
 ]
 
-if TYPE_CHECKING:
+__getattr__, __dir__ = lazy_exports(__name__, globals(), _EXPORTS)
+
+if TYPE_CHECKING:  # the names as static analysers and the API docs see them
     from .actuator import TorqueSpeedCurve
     from .optimal_timing import BindingSpan, TimeOptimalResult, time_optimal
     from .path import JointPath, PathGeometry, as_path
@@ -86,5 +90,3 @@ if TYPE_CHECKING:
         scale_variable,
     )
     from .speed_limits import speed_limit_curves
-
-__getattr__, __dir__ = lazy_exports(__name__, globals(), _EXPORTS)

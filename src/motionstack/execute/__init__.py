@@ -14,8 +14,8 @@ from ..lazy_exports import lazy_exports
 
 _EXPORTS = {
     "AxisSimulator": "controller",
-    "CollisionWatch": "collision_watch",
     "CONTROL_LAWS": "modes",
+    "CollisionWatch": "collision_watch",
     "ControlLaw": "modes",
     "ControllerDiverged": "controller",
     "ControllerGains": "controller",
@@ -24,34 +24,34 @@ _EXPORTS = {
     "DYNAMICS_MODES": "modes",
     "DynamicsMode": "modes",
     "Event": "results",
-    "execute_instructions": "executor",
-    "execute_path": "runner",
     "ExecutionSettings": "settings",
     "FLY_MODES": "modes",
     "FlyMode": "modes",
-    "follow": "pose_following",
     "FollowResult": "pose_following",
     "JointSpline": "micro_interpolation",
-    "micro_interpolate": "micro_interpolation",
     "MicroInterpolation": "micro_interpolation",
     "PathMotion": "path_motion",
-    "read_run_scene": "collision_watch",
-    "retime_for_torque": "torque_retiming",
-    "run_program": "runner",
-    "run_program_file": "runner",
     "RunChunk": "results",
     "RunResult": "results",
-    "sample_timeline": "timeline",
-    "Segment": "timeline",
-    "simulate_axes": "controller",
     "SINGULARITY_EPS": "pose_following",
+    "Segment": "timeline",
     "Sink": "results",
-    "start_configuration": "start",
     "StartSpec": "start",
     "Timeline": "timeline",
     "TimelineSampler": "timeline",
     "TimelineSamples": "timeline",
     "TorqueRetiming": "torque_retiming",
+    "execute_instructions": "executor",
+    "execute_path": "runner",
+    "follow": "pose_following",
+    "micro_interpolate": "micro_interpolation",
+    "read_run_scene": "collision_watch",
+    "retime_for_torque": "torque_retiming",
+    "run_program": "runner",
+    "run_program_file": "runner",
+    "sample_timeline": "timeline",
+    "simulate_axes": "controller",
+    "start_configuration": "start",
 }
 
 __all__ = [
@@ -96,7 +96,9 @@ __all__ = [
     "start_configuration",
 ]
 
-if TYPE_CHECKING:
+__getattr__, __dir__ = lazy_exports(__name__, globals(), _EXPORTS)
+
+if TYPE_CHECKING:  # the names as static analysers and the API docs see them
     from .collision_watch import CollisionWatch, read_run_scene
     from .controller import (
         AxisSimulator,
@@ -116,5 +118,3 @@ if TYPE_CHECKING:
     from .start import StartSpec, start_configuration
     from .timeline import Segment, Timeline, TimelineSampler, TimelineSamples, sample_timeline
     from .torque_retiming import TorqueRetiming, retime_for_torque
-
-__getattr__, __dir__ = lazy_exports(__name__, globals(), _EXPORTS)

@@ -33,8 +33,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import InvalidInput, ProgramError
-from ..io import load_scene, scene_from_data
-from ..io.yaml_loader import read_yaml_file
+from ..io import load_scene, read_yaml_file, scene_from_data
 from ..plan import Scene, make_checker
 from ..program import SourceRef
 from ..robot import Robot

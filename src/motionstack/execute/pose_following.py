@@ -26,7 +26,7 @@ from ..errors import InvalidInput, LimitViolation, Singularity, Unreachable
 from ..limits import ConstraintReport, JointDerivativeConstraint, evaluate, joint_constraints
 from ..robot import IKStatus, Robot
 from ..spatial import Configuration, pose_distance, pose_to_position
-from ..timing.extrema import extrema
+from ..timing import extrema
 from ..trajectory import JointSamples, TrajectoryResult
 from ..validation import FloatArray, as_positive_scalar, check_choice
 from .micro_interpolation import JointSpline, micro_interpolate

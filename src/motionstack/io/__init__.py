@@ -2,7 +2,7 @@
 
 Every file motionstack writes is written atomically. Every input file is read by
 :func:`read_text_file` (missing, directory, size and encoding errors in one line) and,
-for YAML, parsed by one safe loader. JointSamples (:class:`SampleTable`) are written by
+for YAML, parsed by one safe loader. Samples (:class:`SampleTable`) are written by
 :func:`write_samples` as CSV, JSON, NPZ, Parquet or ROS ``JointTrajectory`` YAML (by
 extension) and read back by :func:`read_samples` / :func:`load_trajectory`.
 
@@ -18,49 +18,54 @@ from typing import TYPE_CHECKING
 
 from ..lazy_exports import lazy_exports
 
-# Imported at once: the function has its module's name, which a later import of the
-# module would otherwise bind on the package in the function's place (and it is light).
-from .companion_files import CompanionFiles, companion_files
-
 _EXPORTS = {
-    "read_samples_npz": "array_samples",
-    "read_samples_parquet": "array_samples",
-    "write_samples_npz": "array_samples",
-    "write_samples_parquet": "array_samples",
+    "CompanionFiles": "companions",
+    "LimitsFile": "limits_file",
+    "MAX_TEXT_BYTES": "text_file",
+    "OutputSet": "output_set",
+    "SAMPLE_FORMATS": "sample_files",
+    "SampleTable": "sample_table",
     "atomic_path": "atomic",
     "atomic_write_bytes": "atomic",
     "atomic_write_text": "atomic",
-    "remove_stale_staging": "atomic",
-    "read_samples_csv": "csv_samples",
-    "write_samples_csv": "csv_samples",
-    "load_io_script": "io_script_file",
-    "read_samples_json": "json_samples",
-    "write_samples_json": "json_samples",
-    "LimitsFile": "limits_file",
-    "load_limits": "limits_file",
-    "OutputSet": "output_set",
-    "load_positions": "positions_file",
-    "save_position": "positions_file",
-    "load_program": "program_file",
-    "program_language": "program_file",
-    "read_samples_ros": "ros_trajectory",
-    "write_samples_ros": "ros_trajectory",
+    "check_samples_path": "sample_files",
     "column_names": "sample_columns",
     "column_units": "sample_columns",
-    "SAMPLE_FORMATS": "sample_files",
-    "check_samples_path": "sample_files",
-    "load_trajectory": "sample_files",
-    "read_samples": "sample_files",
-    "write_samples": "sample_files",
-    "SampleTable": "sample_table",
-    "load_scene": "scene_file",
-    "scene_from_data": "scene_file",
-    "MAX_TEXT_BYTES": "text_file",
+    "companion_files": "companions",
     "display_path": "text_file",
+    "load_io_script": "io_script_file",
+    "load_limits": "limits_file",
+    "load_positions": "positions_file",
+    "load_program": "program_file",
+    "load_scene": "scene_file",
+    "load_trajectory": "sample_files",
+    "program_language": "program_file",
+    "read_samples": "sample_files",
+    "read_samples_csv": "csv_samples",
+    "read_samples_json": "json_samples",
+    "read_samples_npz": "array_samples",
+    "read_samples_parquet": "array_samples",
+    "read_samples_ros": "ros_trajectory",
     "read_text_file": "text_file",
+    "read_yaml_file": "yaml_loader",
+    "remove_stale_staging": "atomic",
+    "save_position": "positions_file",
+    "scene_from_data": "scene_file",
+    "write_samples": "sample_files",
+    "write_samples_csv": "csv_samples",
+    "write_samples_json": "json_samples",
+    "write_samples_npz": "array_samples",
+    "write_samples_parquet": "array_samples",
+    "write_samples_ros": "ros_trajectory",
 }
 
 __all__ = [
+    "CompanionFiles",
+    "LimitsFile",
+    "MAX_TEXT_BYTES",
+    "OutputSet",
+    "SAMPLE_FORMATS",
+    "SampleTable",
     "atomic_path",
     "atomic_write_bytes",
     "atomic_write_text",
@@ -68,17 +73,13 @@ __all__ = [
     "column_names",
     "column_units",
     "companion_files",
-    "CompanionFiles",
     "display_path",
-    "LimitsFile",
     "load_io_script",
     "load_limits",
     "load_positions",
     "load_program",
     "load_scene",
     "load_trajectory",
-    "MAX_TEXT_BYTES",
-    "OutputSet",
     "program_language",
     "read_samples",
     "read_samples_csv",
@@ -87,9 +88,8 @@ __all__ = [
     "read_samples_parquet",
     "read_samples_ros",
     "read_text_file",
+    "read_yaml_file",
     "remove_stale_staging",
-    "SAMPLE_FORMATS",
-    "SampleTable",
     "save_position",
     "scene_from_data",
     "write_samples",
@@ -100,7 +100,9 @@ __all__ = [
     "write_samples_ros",
 ]
 
-if TYPE_CHECKING:
+__getattr__, __dir__ = lazy_exports(__name__, globals(), _EXPORTS)
+
+if TYPE_CHECKING:  # the names as static analysers and the API docs see them
     from .array_samples import (
         read_samples_npz,
         read_samples_parquet,
@@ -108,6 +110,7 @@ if TYPE_CHECKING:
         write_samples_parquet,
     )
     from .atomic import atomic_path, atomic_write_bytes, atomic_write_text, remove_stale_staging
+    from .companions import CompanionFiles, companion_files
     from .csv_samples import read_samples_csv, write_samples_csv
     from .io_script_file import load_io_script
     from .json_samples import read_samples_json, write_samples_json
@@ -127,6 +130,4 @@ if TYPE_CHECKING:
     from .sample_table import SampleTable
     from .scene_file import load_scene, scene_from_data
     from .text_file import MAX_TEXT_BYTES, display_path, read_text_file
-
-
-__getattr__, __dir__ = lazy_exports(__name__, globals(), _EXPORTS)
+    from .yaml_loader import read_yaml_file

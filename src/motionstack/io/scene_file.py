@@ -36,18 +36,18 @@ from typing import Any
 import numpy as np
 
 from ..errors import InvalidInput, MotionError, Unreachable
-from ..plan import Scene
-from ..plan.obstacles import (
+from ..plan import (
+    DEFAULT_LINK_RADIUS,
     CBall,
     CBox,
     CPolygon,
+    Scene,
     WBox,
     WCylinder,
     WMesh,
     WSphere,
     pose_from_xyz_rpy,
 )
-from ..plan.scene import DEFAULT_LINK_RADIUS
 from ..quoting import short_repr
 from ..robot import ROBOT_NAMES, Robot, load_robot
 from ..spatial import position_to_pose

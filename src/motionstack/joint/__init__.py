@@ -10,15 +10,33 @@
   ``lspb``, ``tvp``, ``353``, ``434``; :func:`min_time_spline` for the fastest spline timing.
 """
 
-from .interpolated import InterpolatedTrajectory
-from .interpolation import METHOD_OPTIONS, METHODS, Method, interpolate
-from .online import MotionState, OnlineGenerator, OnlineStep
-from .point_to_point import LAW_NAMES, PointToPoint, point_to_point
-from .point_to_point_durations import point_to_point_durations
-from .polynomial_fit import COND_WARN, IllConditioned
-from .travel_time import TravelTimeResult, min_time_spline
-from .waypoint_bound import waypoint_lower_bound
-from .waypoints import WaypointMotion, through_waypoints
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from ..lazy_exports import lazy_exports
+
+_EXPORTS = {
+    "COND_WARN": "polynomial_fit",
+    "IllConditioned": "polynomial_fit",
+    "InterpolatedTrajectory": "interpolated",
+    "LAW_NAMES": "point_to_point_motion",
+    "METHODS": "interpolation",
+    "METHOD_OPTIONS": "interpolation",
+    "Method": "interpolation",
+    "MotionState": "online",
+    "OnlineGenerator": "online",
+    "OnlineStep": "online",
+    "PointToPoint": "point_to_point_motion",
+    "TravelTimeResult": "travel_time",
+    "WaypointMotion": "waypoints",
+    "interpolate": "interpolation",
+    "min_time_spline": "travel_time",
+    "point_to_point": "point_to_point_motion",
+    "point_to_point_durations": "point_to_point_batch",
+    "through_waypoints": "waypoints",
+    "waypoint_lower_bound": "waypoint_bound",
+}
 
 __all__ = [
     "COND_WARN",
@@ -33,11 +51,24 @@ __all__ = [
     "OnlineStep",
     "PointToPoint",
     "TravelTimeResult",
+    "WaypointMotion",
     "interpolate",
     "min_time_spline",
     "point_to_point",
     "point_to_point_durations",
     "through_waypoints",
     "waypoint_lower_bound",
-    "WaypointMotion",
 ]
+
+__getattr__, __dir__ = lazy_exports(__name__, globals(), _EXPORTS)
+
+if TYPE_CHECKING:  # the names as static analysers and the API docs see them
+    from .interpolated import InterpolatedTrajectory
+    from .interpolation import METHOD_OPTIONS, METHODS, Method, interpolate
+    from .online import MotionState, OnlineGenerator, OnlineStep
+    from .point_to_point_batch import point_to_point_durations
+    from .point_to_point_motion import LAW_NAMES, PointToPoint, point_to_point
+    from .polynomial_fit import COND_WARN, IllConditioned
+    from .travel_time import TravelTimeResult, min_time_spline
+    from .waypoint_bound import waypoint_lower_bound
+    from .waypoints import WaypointMotion, through_waypoints

@@ -28,7 +28,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import LimitViolation
-from ..timing.piecewise import PiecewisePolynomial
+from ..timing import PiecewisePolynomial
 from ..validation import FloatArray
 from .cubic import heuristic_velocities
 from .knots import Knots

@@ -17,10 +17,15 @@ import numpy as np
 
 from ..errors import LimitViolation
 from ..limits import Binding, JointLimits
-from ..timing.axis_motion import MotionSpec, SynchronizedMotion, check_given_duration
-from ..timing.extrema import extrema
-from ..timing.piecewise import PiecewisePolynomial
-from ..timing.polynomials import cubic_coefficients, quintic_coefficients
+from ..timing import (
+    MotionSpec,
+    PiecewisePolynomial,
+    SynchronizedMotion,
+    check_given_duration,
+    cubic_coefficients,
+    extrema,
+    quintic_coefficients,
+)
 from ..validation import FloatArray, check_finite_result
 
 __all__ = ["PolynomialTiming", "boundary_polynomial", "polynomial_min_durations"]

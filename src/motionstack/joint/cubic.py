@@ -18,7 +18,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..errors import InvalidInput
-from ..timing.piecewise import PiecewisePolynomial
+from ..timing import PiecewisePolynomial
 from ..validation import FloatArray, as_float_array
 from .knots import Knots
 

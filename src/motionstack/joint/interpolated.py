@@ -8,8 +8,7 @@ from types import MappingProxyType
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..timing.extrema import Extrema, extrema
-from ..timing.piecewise import PiecewisePolynomial
+from ..timing import Extrema, PiecewisePolynomial, extrema
 from ..trajectory import JointSamples
 from ..validation import FloatArray
 from .knots import Knots

@@ -27,7 +27,7 @@ from numpy.typing import ArrayLike
 
 from ..errors import InvalidInput
 from ..limits import JointLimits
-from ..timing.extrema import verify_limits
+from ..timing import verify_limits
 from ..validation import FloatArray, as_positive_scalar, as_positive_vector, check_choice
 from .blends import default_blend_acceleration, lspb
 from .cubic import as_knot_velocities, piecewise_cubic

@@ -24,13 +24,17 @@ from numpy.typing import ArrayLike
 
 from ..errors import InvalidInput, LimitViolation
 from ..limits import JointLimits
-from ..timing.piecewise import PiecewisePolynomial
-from ..timing.position_limited import keep_in_range
-from ..timing.state_motion import plan_state_to_state
-from ..timing.state_profiles import MAX_PROFILES, WORK_SIZE
-from ..timing.state_sync import axis_solution
-from ..timing.sync_modes import ONLINE_SYNC, OnlineSync
-from ..timing.time_optimal_profile import segments_to_coeffs
+from ..timing import (
+    MAX_PROFILES,
+    ONLINE_SYNC,
+    WORK_SIZE,
+    OnlineSync,
+    PiecewisePolynomial,
+    axis_solution,
+    keep_in_range,
+    plan_state_to_state,
+    segments_to_coeffs,
+)
 from ..validation import (
     FloatArray,
     as_positive_scalar,
@@ -187,7 +191,7 @@ class OnlineGenerator:
     Notes
     -----
     Each plan (``sync="time"``) is the synchronised time-optimal motion of
-    :func:`~motionstack.joint.point_to_point` with boundary states: every joint reaches
+    :func:`~motionstack.joint.point_to_point_motion` with boundary states: every joint reaches
     the target state at the same time, which is the slowest joint's minimum. Once it is
     reached, the state continues from the target state at constant acceleration (jerk
     0), as Ruckig's does: at rest for a target at rest. ``reached`` is set on the first

@@ -29,8 +29,7 @@ import numpy as np
 
 from ..errors import InvalidInput, LimitViolation
 from ..limits import JointLimits
-from ..timing.piecewise import PiecewisePolynomial
-from ..timing.rest_to_rest import rest_to_rest_duration
+from ..timing import PiecewisePolynomial, rest_to_rest_duration
 from ..validation import FloatArray
 from .knots import Knots
 

@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..timing.state_sync import batch_durations
+from ..timing import batch_durations
 from ..validation import FloatArray
 
 __all__ = ["PassStateSpace", "heuristic_starts", "optimise_pass_states", "total_durations"]

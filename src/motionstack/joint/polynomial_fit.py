@@ -19,7 +19,7 @@ import warnings
 import numpy as np
 
 from ..errors import InvalidInput
-from ..timing.piecewise import PiecewisePolynomial
+from ..timing import PiecewisePolynomial
 from .knots import Knots
 
 __all__ = ["COND_WARN", "IllConditioned", "vandermonde_polynomial", "warn_if_ill_conditioned"]

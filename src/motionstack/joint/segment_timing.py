@@ -21,8 +21,7 @@ import numpy as np
 
 from ..errors import InvalidInput, LimitViolation
 from ..limits import JointLimits
-from ..timing.extrema import limit_ratios
-from ..timing.rest_to_rest import rest_to_rest_duration
+from ..timing import limit_ratios, rest_to_rest_duration
 from ..validation import FloatArray
 from .interpolated import InterpolatedTrajectory
 

@@ -28,7 +28,7 @@ import numpy as np
 from scipy.linalg import solve_banded
 
 from ..errors import InvalidInput
-from ..timing.piecewise import PiecewisePolynomial
+from ..timing import PiecewisePolynomial
 from ..validation import FloatArray
 from .cubic import cubic_coefficients
 from .knots import Knots

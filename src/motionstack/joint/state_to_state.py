@@ -1,6 +1,6 @@
 """Point-to-point double-S motion from any start state to any target state.
 
-The entry is :func:`~motionstack.joint.point_to_point` with ``v0``/``a0``/``v1``/``a1``
+The entry is :func:`~motionstack.joint.point_to_point_motion` with ``v0``/``a0``/``v1``/``a1``
 and law ``double_s``; this module turns its validated :class:`MotionSpec` into the
 synchronised time-optimal motion of :func:`motionstack.timing.state_motion.plan_state_to_state`
 and verifies it.
@@ -11,10 +11,15 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import LimitViolation
-from ..timing.axis_motion import MotionSpec, SynchronizedMotion, check_given_duration, verify_motion
-from ..timing.position_limited import keep_in_range
-from ..timing.profile_synchronization import signed_profile_limits
-from ..timing.state_motion import plan_state_to_state
+from ..timing import (
+    MotionSpec,
+    SynchronizedMotion,
+    check_given_duration,
+    keep_in_range,
+    plan_state_to_state,
+    signed_profile_limits,
+    verify_motion,
+)
 
 __all__ = ["state_to_state_motion"]
 

@@ -22,7 +22,7 @@ from math import factorial
 import numpy as np
 
 from ..errors import InvalidInput
-from ..timing.piecewise import PiecewisePolynomial
+from ..timing import PiecewisePolynomial
 from ..validation import FloatArray
 from .knots import Knots
 

@@ -35,8 +35,7 @@ from scipy.optimize import minimize
 
 from ..errors import InvalidInput, LimitWarning
 from ..limits import ConstraintReport, JointLimits
-from ..timing.extrema import verify_limits
-from ..timing.limit_report import exact_report
+from ..timing import exact_report, verify_limits
 from ..trajectory import TrajectoryResult
 from ..validation import FloatArray, check_choice
 from .cubic import cubic_coefficients

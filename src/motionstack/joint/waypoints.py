@@ -9,7 +9,7 @@ to minimise the total time. The result is one concatenated
 :class:`~motionstack.timing.piecewise.PiecewisePolynomial` (nine cubic pieces per joint
 and segment), verified against every limit with exact per-piece extrema.
 
-Entry points: :func:`through_waypoints`, and :func:`~motionstack.joint.point_to_point`
+Entry points: :func:`through_waypoints`, and :func:`~motionstack.joint.point_to_point_motion`
 with ``waypoints=``.
 """
 
@@ -22,11 +22,17 @@ from numpy.typing import ArrayLike
 
 from ..errors import InvalidInput, LimitViolation
 from ..limits import Binding, JointLimits
-from ..timing.axis_motion import MotionSpec, SynchronizedMotion, motion_spec, verify_motion
-from ..timing.piecewise import PiecewisePolynomial
-from ..timing.position_limited import keep_in_range
-from ..timing.profile_synchronization import profile_limits, signed_profile_limits
-from ..timing.state_motion import plan_state_to_state
+from ..timing import (
+    MotionSpec,
+    PiecewisePolynomial,
+    SynchronizedMotion,
+    keep_in_range,
+    motion_spec,
+    plan_state_to_state,
+    profile_limits,
+    signed_profile_limits,
+    verify_motion,
+)
 from ..validation import FloatArray, as_float_array
 from .pass_states import PassStateSpace, heuristic_starts, optimise_pass_states, total_durations
 
@@ -106,7 +112,7 @@ def through_waypoints(
         Velocity, acceleration and jerk limits (position limits are held too).
     v0, a0, v1, a1 : array_like, shape (dof,), optional
         Start and target state, rad/s and rad/s² (default rest), as for
-        :func:`~motionstack.joint.point_to_point`.
+        :func:`~motionstack.joint.point_to_point_motion`.
     pass_velocities : array_like, shape (W, dof), optional
         Velocity at each waypoint, rad/s; ``None`` (default) = all free, NaN entries = free
         for that joint at that waypoint. Given entries must satisfy ``|v| ≤ v_max``.

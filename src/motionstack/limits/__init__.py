@@ -10,12 +10,13 @@ motionstack uses this layer, and ``motionstack.dynamics`` uses their path form.
 The names load on first use (:mod:`motionstack.lazy_exports`).
 """
 
+from __future__ import annotations
+
 from typing import TYPE_CHECKING
 
 from ..lazy_exports import lazy_exports
 
 _EXPORTS = {
-    "LIMIT_RTOL": "constraint",
     "Binding": "binding",
     "CartesianLimits": "cartesian_limits",
     "Constraint": "constraint",
@@ -26,6 +27,7 @@ _EXPORTS = {
     "JointLimits": "joint_limits",
     "JointPositionConstraint": "joint_constraint",
     "JointTorqueConstraint": "joint_constraint",
+    "LIMIT_RTOL": "constraint",
     "PathForm": "constraint",
     "TcpConstraint": "tool_constraints",
     "UserConstraint": "tool_constraints",
@@ -40,7 +42,6 @@ _EXPORTS = {
 }
 
 __all__ = [
-    "LIMIT_RTOL",
     "Binding",
     "CartesianLimits",
     "Constraint",
@@ -51,6 +52,7 @@ __all__ = [
     "JointLimits",
     "JointPositionConstraint",
     "JointTorqueConstraint",
+    "LIMIT_RTOL",
     "PathForm",
     "TcpConstraint",
     "UserConstraint",
@@ -64,7 +66,9 @@ __all__ = [
     "verify",
 ]
 
-if TYPE_CHECKING:
+__getattr__, __dir__ = lazy_exports(__name__, globals(), _EXPORTS)
+
+if TYPE_CHECKING:  # the names as static analysers and the API docs see them
     from .binding import Binding
     from .cartesian_limits import CartesianLimits
     from .check import check_samples, find_violations
@@ -79,5 +83,3 @@ if TYPE_CHECKING:
     )
     from .joint_limits import JointLimits
     from .tool_constraints import TcpConstraint, UserConstraint, tcp_constraints
-
-__getattr__, __dir__ = lazy_exports(__name__, globals(), _EXPORTS)

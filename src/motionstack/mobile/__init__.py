@@ -15,92 +15,97 @@ from typing import TYPE_CHECKING
 
 from ..lazy_exports import lazy_exports
 
-# Imported at once: `accessibility` has its module's name, which a later import of the
-# module would otherwise bind on the package in the function's place; `references` is a
-# public namespace of its own (both light: numpy only).
-from . import references
-from .accessibility import accessibility
-
 _EXPORTS = {
-    "AccessibilityResult": "accessibility",
-    "Bracket": "accessibility",
-    "lie_bracket": "accessibility",
-    "lie_bracket_numeric": "accessibility",
-    "angle_difference": "angles",
-    "se2_difference": "angles",
-    "se2_integrate": "angles",
-    "unwrap_from": "angles",
-    "wrap_angle": "angles",
-    "initial_state": "closed_loop",
-    "track": "closed_loop",
-    "IOLinearization": "controllers",
-    "PurePursuit": "controllers",
-    "FlatPath": "flat_path",
-    "plan_path": "flat_path",
-    "MODEL_NAMES": "models",
+    "AccessibilityResult": "controllability",
+    "Bracket": "controllability",
     "CarLike": "models",
     "DifferentialDrive": "models",
-    "RhombicLike": "models",
-    "Unicycle": "models",
-    "VehicleModel": "models",
-    "make_model": "models",
-    "Perturbation": "perturbation",
-    "TabulatedTiming": "timing_law",
-    "UniformTiming": "timing_law",
-    "path_peaks": "timing_law",
-    "time_optimal_timing": "timing_law",
-    "uniform_timing": "timing_law",
-    "TrackingResult": "tracking_result",
+    "FlatPath": "flat_path",
+    "IOLinearization": "controllers",
+    "MODEL_NAMES": "models",
     "MobileSamples": "trajectory",
     "MobileTrajectory": "trajectory",
-    "plan_trajectory": "trajectory",
     "Motor": "two_level",
+    "Perturbation": "perturbation",
+    "PurePursuit": "controllers",
+    "RhombicLike": "models",
+    "TabulatedTiming": "timing_law",
+    "TrackingResult": "tracking_result",
+    "Unicycle": "models",
+    "UniformTiming": "timing_law",
+    "VehicleModel": "models",
     "WheelPID": "two_level",
+    "accessibility": "controllability",
+    "angle_difference": "angles",
+    "initial_state": "closed_loop",
+    "lie_bracket": "controllability",
+    "lie_bracket_numeric": "controllability",
+    "make_model": "models",
+    "path_peaks": "timing_law",
+    "plan_path": "flat_path",
+    "plan_trajectory": "trajectory",
+    "references": "references",
+    "se2_difference": "angles",
+    "se2_integrate": "angles",
+    "time_optimal_timing": "timing_law",
+    "track": "closed_loop",
     "track_two_level": "two_level",
+    "uniform_timing": "timing_law",
+    "unwrap_from": "angles",
+    "wrap_angle": "angles",
 }
 
 __all__ = [
-    "MODEL_NAMES",
-    "accessibility",
     "AccessibilityResult",
-    "angle_difference",
     "Bracket",
     "CarLike",
     "DifferentialDrive",
     "FlatPath",
-    "initial_state",
     "IOLinearization",
-    "lie_bracket",
-    "lie_bracket_numeric",
-    "make_model",
+    "MODEL_NAMES",
     "MobileSamples",
     "MobileTrajectory",
     "Motor",
-    "path_peaks",
     "Perturbation",
+    "PurePursuit",
+    "RhombicLike",
+    "TabulatedTiming",
+    "TrackingResult",
+    "Unicycle",
+    "UniformTiming",
+    "VehicleModel",
+    "WheelPID",
+    "accessibility",
+    "angle_difference",
+    "initial_state",
+    "lie_bracket",
+    "lie_bracket_numeric",
+    "make_model",
+    "path_peaks",
     "plan_path",
     "plan_trajectory",
-    "PurePursuit",
     "references",
-    "RhombicLike",
     "se2_difference",
     "se2_integrate",
-    "TabulatedTiming",
     "time_optimal_timing",
     "track",
     "track_two_level",
-    "TrackingResult",
-    "Unicycle",
     "uniform_timing",
-    "UniformTiming",
     "unwrap_from",
-    "VehicleModel",
-    "WheelPID",
     "wrap_angle",
 ]
 
-if TYPE_CHECKING:
-    from .accessibility import AccessibilityResult, Bracket, lie_bracket, lie_bracket_numeric
+__getattr__, __dir__ = lazy_exports(__name__, globals(), _EXPORTS)
+
+if TYPE_CHECKING:  # the names as static analysers and the API docs see them
+    from . import references
+    from .controllability import (
+        AccessibilityResult,
+        Bracket,
+        accessibility,
+        lie_bracket,
+        lie_bracket_numeric,
+    )
     from .angles import angle_difference, se2_difference, se2_integrate, unwrap_from, wrap_angle
     from .closed_loop import initial_state, track
     from .controllers import IOLinearization, PurePursuit
@@ -125,6 +130,3 @@ if TYPE_CHECKING:
     from .tracking_result import TrackingResult
     from .trajectory import MobileSamples, MobileTrajectory, plan_trajectory
     from .two_level import Motor, WheelPID, track_two_level
-
-
-__getattr__, __dir__ = lazy_exports(__name__, globals(), _EXPORTS)

@@ -19,74 +19,74 @@ from typing import TYPE_CHECKING
 
 from ..lazy_exports import lazy_exports
 
-# The paper's worked examples: a namespace of its own (its facade is lazy too, so binding
-# it costs nothing until one of its names is read).
-from . import examples
-
 _EXPORTS = {
-    "MOTION_LAWS": "coordination",
-    "CoordinatedCurve": "coordination",
-    "MotionLaw": "coordination",
-    "coordinate": "coordination",
-    "corresponding_points": "coordination",
+    "CONSTRAINT_NAMES": "pose_optimization",
+    "CONSTRAINT_TOL": "results",
     "CURVE_KINDS": "curves",
+    "ConstraintValue": "results",
+    "CoordinatedCurve": "coordination",
     "CurveBasis": "curves",
     "KnotInterpolation": "curves",
     "LinearCurve": "curves",
-    "PerformanceIndices": "indices",
-    "joint_range_margin": "indices",
-    "performance_indices": "indices",
-    "torque_ratio": "indices",
-    "PolishingTrajectory": "polishing",
-    "part_frames": "polishing",
-    "polishing_points": "polishing",
-    "polishing_trajectory": "polishing",
-    "CONSTRAINT_NAMES": "pose_optimization",
+    "METHODS": "solver",
+    "MOTION_LAWS": "coordination",
+    "MotionLaw": "coordination",
     "OBJECTIVES": "pose_optimization",
-    "optimize_pose_trajectory": "pose_optimization",
-    "CONSTRAINT_TOL": "results",
-    "ConstraintValue": "results",
     "OptimizationResult": "results",
     "OptimizationStatus": "results",
-    "METHODS": "solver",
+    "PerformanceIndices": "indices",
+    "PolishingTrajectory": "polishing",
     "TemplateFit": "template_fit",
+    "coordinate": "coordination",
+    "corresponding_points": "coordination",
+    "examples": "examples",
     "fit_template": "template_fit",
+    "joint_range_margin": "indices",
+    "optimize_pose_trajectory": "pose_optimization",
+    "part_frames": "polishing",
+    "performance_indices": "indices",
+    "polishing_points": "polishing",
+    "polishing_trajectory": "polishing",
     "profile_distances": "template_fit",
+    "torque_ratio": "indices",
 }
 
 __all__ = [
     "CONSTRAINT_NAMES",
     "CONSTRAINT_TOL",
     "CURVE_KINDS",
+    "ConstraintValue",
+    "CoordinatedCurve",
+    "CurveBasis",
+    "KnotInterpolation",
+    "LinearCurve",
     "METHODS",
     "MOTION_LAWS",
+    "MotionLaw",
     "OBJECTIVES",
-    "ConstraintValue",
+    "OptimizationResult",
+    "OptimizationStatus",
+    "PerformanceIndices",
+    "PolishingTrajectory",
+    "TemplateFit",
     "coordinate",
-    "CoordinatedCurve",
     "corresponding_points",
-    "CurveBasis",
     "examples",
     "fit_template",
     "joint_range_margin",
-    "KnotInterpolation",
-    "LinearCurve",
-    "MotionLaw",
-    "OptimizationResult",
-    "OptimizationStatus",
     "optimize_pose_trajectory",
     "part_frames",
     "performance_indices",
-    "PerformanceIndices",
     "polishing_points",
     "polishing_trajectory",
-    "PolishingTrajectory",
     "profile_distances",
-    "TemplateFit",
     "torque_ratio",
 ]
 
-if TYPE_CHECKING:
+__getattr__, __dir__ = lazy_exports(__name__, globals(), _EXPORTS)
+
+if TYPE_CHECKING:  # the names as static analysers and the API docs see them
+    from . import examples
     from .coordination import (
         MOTION_LAWS,
         CoordinatedCurve,
@@ -101,6 +101,3 @@ if TYPE_CHECKING:
     from .results import CONSTRAINT_TOL, ConstraintValue, OptimizationResult, OptimizationStatus
     from .solver import METHODS
     from .template_fit import TemplateFit, fit_template, profile_distances
-
-
-__getattr__, __dir__ = lazy_exports(__name__, globals(), _EXPORTS)

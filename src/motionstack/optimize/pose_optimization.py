@@ -28,8 +28,7 @@ from numpy.typing import ArrayLike
 from scipy.integrate import quad
 from scipy.spatial.transform import Rotation, Slerp
 
-from ..cartesian import PoseRuledSurface
-from ..cartesian.ruled import sqrt_quadratic_integral
+from ..cartesian import PoseRuledSurface, sqrt_quadratic_integral
 from ..errors import InvalidInput
 from ..robot import Robot
 from ..spatial import as_pose, rotations_between

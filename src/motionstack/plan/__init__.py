@@ -38,41 +38,41 @@ from ..lazy_exports import lazy_exports
 
 _EXPORTS = {
     "ArmChecker": "arm_checker",
-    "Checker": "checker",
-    "CompiledKernel": "checker",
-    "DISTANCE_BOUNDS": "checker",
-    "validate_checker": "checker",
-    "CSpaceChecker": "cspace_checker",
-    "EdgeCheck": "motion",
-    "Validity": "motion",
-    "dense_min_distance": "motion",
+    "BUILTIN_PLANNERS": "planner_name",
     "CBall": "obstacles",
     "CBox": "obstacles",
     "CPolygon": "obstacles",
+    "CSpaceChecker": "cspace_checker",
+    "Checker": "checker",
+    "CompiledKernel": "checker",
+    "DEFAULT_LINK_RADIUS": "scene",
+    "DISTANCE_BOUNDS": "checker",
+    "EdgeCheck": "motion",
+    "Outcome": "tree",
+    "PLANNERS": "registry",
+    "PlanResult": "result",
+    "PlanStatus": "result",
+    "PlannedTrajectory": "path_timing",
+    "PlannerSpec": "registry",
+    "Problem": "problem",
+    "Scene": "scene",
+    "Validity": "motion",
     "WBox": "obstacles",
     "WCylinder": "obstacles",
     "WMesh": "obstacles",
     "WSphere": "obstacles",
-    "pose_from_xyz_rpy": "obstacles",
-    "PlannedTrajectory": "path_timing",
-    "time_path": "path_timing",
-    "plan": "planner",
-    "BUILTIN_PLANNERS": "planner_name",
-    "Problem": "problem",
+    "dense_min_distance": "motion",
     "make_checker": "problem",
-    "PLANNERS": "registry",
-    "PlannerSpec": "registry",
-    "planner_names": "registry",
-    "register_planner": "registry",
-    "unregister_planner": "registry",
-    "PlanResult": "result",
-    "PlanStatus": "result",
-    "DEFAULT_LINK_RADIUS": "scene",
-    "Scene": "scene",
     "path_length": "shortening",
+    "plan": "planner",
+    "planner_names": "registry",
+    "pose_from_xyz_rpy": "obstacles",
+    "register_planner": "registry",
     "shortcut": "shortening",
     "smooth": "shortening",
-    "Outcome": "tree",
+    "time_path": "path_timing",
+    "unregister_planner": "registry",
+    "validate_checker": "checker",
 }
 
 __all__ = [
@@ -114,7 +114,9 @@ __all__ = [
     "validate_checker",
 ]
 
-if TYPE_CHECKING:
+__getattr__, __dir__ = lazy_exports(__name__, globals(), _EXPORTS)
+
+if TYPE_CHECKING:  # the names as static analysers and the API docs see them
     from .arm_checker import ArmChecker
     from .checker import DISTANCE_BOUNDS, Checker, CompiledKernel, validate_checker
     from .cspace_checker import CSpaceChecker
@@ -129,6 +131,3 @@ if TYPE_CHECKING:
     from .scene import DEFAULT_LINK_RADIUS, Scene
     from .shortening import path_length, shortcut, smooth
     from .tree import Outcome
-
-
-__getattr__, __dir__ = lazy_exports(__name__, globals(), _EXPORTS)

@@ -28,42 +28,39 @@ from typing import TYPE_CHECKING
 from ..lazy_exports import lazy_exports
 
 _EXPORTS = {
-    "assumed_limits_summary": "assumed_limits",
-    "ROBOT_NAMES": "builtin_models",
-    "KinematicChain": "chain",
-    "SINGULARITY_SINE": "closed_form",
     "ClosedFormSolver": "closed_form",
-    "PlanarThreeLink": "closed_form",
-    "PlanarTwoLink": "closed_form",
-    "Puma": "closed_form",
-    "Scara": "closed_form",
-    "UniversalRobot": "closed_form",
     "Configuration": "configuration",
     "DHRow": "dh",
+    "GRAVITY": "pinocchio_model",
     "IKBatch": "ik_results",
     "IKSolution": "ik_results",
     "IKSolutions": "ik_results",
     "IKStatus": "ik_results",
+    "KinematicChain": "chain",
+    "LinkInertia": "inertia",
     "NumericIKBatch": "ik_results",
     "NumericIKResult": "ik_results",
-    "LinkInertia": "inertia",
-    "TASK_AXES": "kinematics",
-    "violations_summary": "kinematics",
-    "load_robot": "loading",
-    "GRAVITY": "pinocchio_model",
+    "PlanarThreeLink": "closed_form",
+    "PlanarTwoLink": "closed_form",
+    "Puma": "closed_form",
+    "ROBOT_NAMES": "builtin_models",
     "Robot": "robot",
-    "display_scale": "units",
+    "SINGULARITY_SINE": "closed_form",
+    "Scara": "closed_form",
+    "TASK_AXES": "kinematics",
+    "UniversalRobot": "closed_form",
+    "assumed_limits_summary": "assumed_limits",
     "bundled_urdf": "urdf",
+    "display_scale": "units",
+    "load_robot": "loading",
+    "violations_summary": "kinematics",
 }
 
 __all__ = [
-    "GRAVITY",
-    "ROBOT_NAMES",
-    "SINGULARITY_SINE",
-    "TASK_AXES",
     "ClosedFormSolver",
     "Configuration",
     "DHRow",
+    "GRAVITY",
     "IKBatch",
     "IKSolution",
     "IKSolutions",
@@ -75,8 +72,11 @@ __all__ = [
     "PlanarThreeLink",
     "PlanarTwoLink",
     "Puma",
+    "ROBOT_NAMES",
     "Robot",
+    "SINGULARITY_SINE",
     "Scara",
+    "TASK_AXES",
     "UniversalRobot",
     "assumed_limits_summary",
     "bundled_urdf",
@@ -85,7 +85,9 @@ __all__ = [
     "violations_summary",
 ]
 
-if TYPE_CHECKING:
+__getattr__, __dir__ = lazy_exports(__name__, globals(), _EXPORTS)
+
+if TYPE_CHECKING:  # the names as static analysers and the API docs see them
     from .assumed_limits import assumed_limits_summary
     from .builtin_models import ROBOT_NAMES
     from .chain import KinematicChain
@@ -115,5 +117,3 @@ if TYPE_CHECKING:
     from .robot import Robot
     from .units import display_scale
     from .urdf import bundled_urdf
-
-__getattr__, __dir__ = lazy_exports(__name__, globals(), _EXPORTS)

@@ -18,7 +18,7 @@ from itertools import product
 import numpy as np
 
 from ..errors import InvalidInput
-from ..spatial.euler import zyz_angles
+from ..spatial import zyz_angles
 from ..validation import FloatArray
 from .configuration import Configuration
 from .dh import DHRow

@@ -21,7 +21,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..errors import InvalidInput
-from ..io.atomic import atomic_path
+from ..io import atomic_path
 from ..validation import FloatArray, as_positive_scalar
 from .figure_output import pyplot
 from .path3d import equal_3d_limits

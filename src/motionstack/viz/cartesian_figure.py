@@ -18,7 +18,7 @@ from ..errors import InvalidInput
 from ..trajectory import JointSamples
 from ..validation import FloatArray
 from .display_units import joint_display
-from .event_marks import draw_event_marks, event_marks
+from .event_overlay import draw_event_marks, event_marks
 from .figure_output import pyplot, save_figure
 from .joint_panels import draw_joint_panel, joint_colors, limit_bounds, place_legend
 from .path3d import draw_path_3d, tcp_speed_and_acceleration

@@ -6,7 +6,7 @@ import os
 from typing import Any
 
 from ..errors import InvalidInput
-from ..io.atomic import atomic_path
+from ..io import atomic_path
 
 __all__ = ["check_figure_path", "pyplot", "save_figure"]
 

@@ -12,7 +12,7 @@ from typing import Any
 
 from ..trajectory import JointSamples
 from .display_units import joint_display
-from .event_marks import draw_event_marks, event_marks
+from .event_overlay import draw_event_marks, event_marks
 from .figure_output import pyplot, save_figure
 from .joint_panels import draw_joint_panel, joint_colors, limit_bounds, place_legend
 
@@ -60,7 +60,7 @@ def motion_profile_figure(
         Position unit(s) per joint ('deg', 'rad', 'mm', 'm').
     events, cycle_times : optional
         A run's event log and cycle times: targets, cycles and fly-by windows are marked
-        (see :func:`motionstack.viz.event_marks.event_marks`).
+        (see :func:`motionstack.viz.event_overlay.event_marks`).
 
     Raises
     ------

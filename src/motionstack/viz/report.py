@@ -17,10 +17,10 @@ from typing import Any
 import numpy as np
 
 from ..errors import InvalidInput
-from ..io.atomic import atomic_write_text
+from ..io import atomic_write_text
 from .animation import JointOrigins, animation_frames, check_obstacles
 from .display_units import JointDisplay, joint_display
-from .event_marks import event_fields, event_marks
+from .event_overlay import event_fields, event_marks
 from .joint_panels import limit_bounds
 from .report_page import page
 from .report_plots import arm_view_figure, joint_plots_figure

@@ -14,7 +14,7 @@ import numpy as np
 from ..validation import FloatArray
 from .animation import box_faces, sphere_mesh
 from .display_units import JointDisplay, unit_label
-from .event_marks import EventMarks
+from .event_overlay import EventMarks
 from .joint_panels import limit_bounds
 
 __all__ = ["arm_view_figure", "joint_plots_figure", "thin_indices"]

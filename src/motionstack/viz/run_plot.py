@@ -14,7 +14,7 @@ from typing import Any
 import numpy as np
 
 from .display_units import JointDisplay, joint_display, unit_label
-from .event_marks import draw_event_marks, event_marks
+from .event_overlay import draw_event_marks, event_marks
 from .figure_output import pyplot, save_figure
 from .joint_panels import draw_joint_panel, joint_colors, limit_bounds, place_legend
 

@@ -6,7 +6,7 @@ trapezoidal/double-S profiles by the multi-axis synchronisation of
 :mod:`motionstack.timing.multi_axis` (which the Cartesian package shares), cubic and
 quintic with boundary states by :mod:`.boundary_polynomial` — verifies it against the
 limits with exact peaks, and returns a :class:`PointToPoint`. Batches of problems:
-:func:`~motionstack.joint.point_to_point_durations.point_to_point_durations`.
+:func:`~motionstack.joint.point_to_point_batch.point_to_point_durations`.
 """
 
 from __future__ import annotations
@@ -15,15 +15,15 @@ from numpy.typing import ArrayLike
 
 from ..errors import InvalidInput
 from ..limits import JointLimits
-from ..timing.axis_motion import (
+from ..timing import (
     LAW_NAMES,
     LawChoice,
+    PointToPointSync,
     SynchronizedMotion,
     motion_spec,
+    synchronize,
     verify_motion,
 )
-from ..timing.multi_axis import synchronize
-from ..timing.sync_modes import PointToPointSync
 from .boundary_polynomial import boundary_polynomial
 from .state_to_state import state_to_state_motion
 from .waypoints import WaypointMotion, waypoint_motion

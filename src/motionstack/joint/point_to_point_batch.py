@@ -16,12 +16,24 @@ from numpy.typing import ArrayLike
 
 from ..errors import InvalidInput, LimitViolation
 from ..limits import JointLimits
-from ..timing.axis_motion import LAW_NAMES, PROFILE_LAWS, TINY_MOTION, LawChoice
-from ..timing.laws import LAWS
-from ..timing.profile_synchronization import common_duration, profile_limits, signed_profile_limits
-from ..timing.rest_to_rest import rest_to_rest_duration
-from ..timing.state_sync import batch_blocks, batch_durations, batch_durations_parallel
-from ..timing.time_optimal_profile import duration_table, peak_nodes, peak_roots, solve_time_optimal
+from ..timing import (
+    LAW_NAMES,
+    LAWS,
+    PROFILE_LAWS,
+    TINY_MOTION,
+    LawChoice,
+    batch_blocks,
+    batch_durations,
+    batch_durations_parallel,
+    common_duration,
+    duration_table,
+    peak_nodes,
+    peak_roots,
+    profile_limits,
+    rest_to_rest_duration,
+    signed_profile_limits,
+    solve_time_optimal,
+)
 from ..validation import FloatArray, as_float_array, check_choice
 
 __all__ = ["point_to_point_durations"]
@@ -53,9 +65,9 @@ def point_to_point_durations(
         acceleration bounds, ``double_s`` durations are those of the signed bounds (the
         compiled state-to-state kernel, even rest to rest), the other laws' those of the
         symmetric ``limits.velocity``/``limits.acceleration`` (conservative), as
-        :func:`~motionstack.joint.point_to_point` plans them.
+        :func:`~motionstack.joint.point_to_point_motion` plans them.
     law : str
-        As for :func:`~motionstack.joint.point_to_point`.
+        As for :func:`~motionstack.joint.point_to_point_motion`.
     v0, v1 : array_like, shape (P, dof), optional
         Boundary velocities (``trapezoidal`` and ``double_s`` only), rad/s. With
         ``double_s`` a start velocity may exceed the limit (the motion brakes first).
@@ -65,7 +77,7 @@ def point_to_point_durations(
         profiles and blocked durations, compiled (numba), no Python loop per problem.
 
     Position limits are not part of these durations: where a time-optimal profile would
-    leave a joint's range, :func:`~motionstack.joint.point_to_point` plans a slower one that
+    leave a joint's range, :func:`~motionstack.joint.point_to_point_motion` plans a slower one that
     stays inside, so its duration can be longer than the batch's.
 
     Returns
