@@ -99,6 +99,8 @@ __getattr__, __dir__ = lazy_exports(__name__, globals(), _EXPORTS)
 
 if TYPE_CHECKING:  # the names as static analysers and the API docs see them
     from . import references
+    from .angles import angle_difference, se2_difference, se2_integrate, unwrap_from, wrap_angle
+    from .closed_loop import initial_state, track
     from .controllability import (
         AccessibilityResult,
         Bracket,
@@ -106,8 +108,6 @@ if TYPE_CHECKING:  # the names as static analysers and the API docs see them
         lie_bracket,
         lie_bracket_numeric,
     )
-    from .angles import angle_difference, se2_difference, se2_integrate, unwrap_from, wrap_angle
-    from .closed_loop import initial_state, track
     from .controllers import IOLinearization, PurePursuit
     from .flat_path import FlatPath, plan_path
     from .models import (
