@@ -46,7 +46,7 @@ WORKLOAD: list[list[str]] = [
     ["plan", str(EXAMPLES / "scenes" / "narrow_passage.yaml"), "--seed", "1", "--json"],
     ["plan", str(EXAMPLES / "scenes" / "ur5_boxes.yaml"), "--seed", "1", "--json"],
     ["mobile", "plan", "--model", "car", "--from", "1,1,90,0", "--to", "4,4,-180,0", "--deg", "--vmax", "1",
-     "--wmax", "1", "--json"],
+     "--steering-rate", "1", "--json"],
     ["mobile", "track", "--model", "unicycle", "--reference", "ellipse", "--perturb", "offset=0.2,noise=0.01",
      "--seed", "1", "--duration", "5", "--json"],
     ["run", str(EXAMPLES / "programs" / "pack.pdl"), "--robot", "puma560",
@@ -81,7 +81,7 @@ def api_workload() -> None:
         point_to_point,
         point_to_point_durations,
     )
-    from motionstack.robot import load
+    from motionstack.robot import load_robot
 
     dof = 7
     lim = JointLimits(velocity=[2.0] * dof, acceleration=[8.0] * dof, jerk=[60.0] * dof,
@@ -105,8 +105,8 @@ def api_workload() -> None:
     skew = JointLimits(velocity_min=[-0.5, -2.0], velocity_max=[2.0, 2.0], acceleration_min=[-5.0, -5.0],
                        acceleration_max=[2.0, 5.0], jerk=[50.0, 50.0])
     point_to_point([1.0, -0.5], [0.0, 0.0], limits=skew)  # asymmetric limits
-    for synchronization in ("time", "none"):
-        otg = OnlineGenerator(dof, lim, 0.001, synchronization=synchronization)
+    for sync in ("time", "none"):
+        otg = OnlineGenerator(dof, lim, period=0.001, sync=sync)
         state = MotionState(np.zeros(dof))
         for k in range(120):  # a fixed target, then one moving every cycle
             t = k * 1e-3
@@ -116,7 +116,7 @@ def api_workload() -> None:
             state = otg.update(state, target).state
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # arm7's assumed limits
-        arm7 = load("arm7")
+        arm7 = load_robot("arm7")
     arm7.ik_numeric(arm7.fk(arm7.home + 0.1), arm7.home)  # numeric IK from a robot's own arrays
 
 

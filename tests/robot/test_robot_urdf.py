@@ -239,3 +239,11 @@ def test_load_robot_takes_a_name_or_a_urdf_path(tmp_path):
         load_robot("my.urdf")
     with pytest.raises(InvalidInput, match="`source` must be a robot name or a URDF path, got int"):
         load_robot(5)
+
+
+def test_robot_names_are_the_built_in_models():
+    """The light list of names the CLI's help reads is the list of models the loader builds."""
+    from motionstack.robot import ROBOT_NAMES
+    from motionstack.robot.builtin_models import _BUILDERS
+
+    assert tuple(_BUILDERS) == ROBOT_NAMES

@@ -23,6 +23,8 @@ _EXPORTS = {
     "ConstantOrientation": "orientation",
     "EulerInterpolation": "orientation",
     "Line": "paths",
+    "ORIENTATION_METHODS": "orientation_methods",
+    "OrientationMethod": "orientation_methods",
     "OrientationSpline": "orientation",
     "OverflownPoses": "overfly_transitions",
     "POSE_DOF": "pose_trajectory",
@@ -61,6 +63,8 @@ __all__ = [
     "ConstantOrientation",
     "EulerInterpolation",
     "Line",
+    "ORIENTATION_METHODS",
+    "OrientationMethod",
     "OrientationSpline",
     "OverflownPoses",
     "POSE_DOF",
@@ -99,6 +103,7 @@ if TYPE_CHECKING:  # the names as static analysers and the API docs see them
         SlerpInterpolation,
         orientation_interpolator,
     )
+    from .orientation_methods import ORIENTATION_METHODS, OrientationMethod
     from .overfly_transitions import OverflownPoses, Transition, blend, overfly
     from .paths import (
         Arc,

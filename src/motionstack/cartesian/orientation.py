@@ -22,7 +22,7 @@ the Cartesian timing synchronises with the path length.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import Literal, Protocol, get_args
+from typing import Protocol
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -31,6 +31,7 @@ from scipy.spatial.transform import Rotation, RotationSpline, Slerp
 from ..errors import InvalidInput
 from ..spatial import as_rotation, matrix_to_euler
 from ..validation import FloatArray, as_float_array, check_choice
+from .orientation_methods import ORIENTATION_METHODS
 
 __all__ = [
     "OrientationInterpolator",
@@ -40,11 +41,9 @@ __all__ = [
     "OrientationSpline",
     "ConstantOrientation",
     "orientation_interpolator",
-    "OrientationMethod",
 ]
 
-OrientationMethod = Literal["slerp", "axis-angle", "euler"]
-_METHODS: tuple[str, ...] = get_args(OrientationMethod)
+_METHODS = ORIENTATION_METHODS
 _RATE_GRID = 513  # samples of u used to bound the angular rate of non-geodesic methods
 
 

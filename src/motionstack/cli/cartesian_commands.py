@@ -16,6 +16,7 @@ import typer
 from rich.console import Console
 from rich.table import Table
 
+from ..cartesian import ORIENTATION_METHODS
 from ..errors import InvalidInput
 from .app import commands as new_commands
 from .motion_outputs import (
@@ -108,7 +109,7 @@ def move(
     angular_speed: Annotated[float | None, typer.Option("--angular-speed", help="rad/s (deg/s with --deg); default π rad/s")] = None,
     angular_accel: Annotated[float | None, typer.Option("--angular-accel", help="rad/s² (deg/s² with --deg); default 4π rad/s²")] = None,
     blend: Annotated[float | None, typer.Option("--blend", help="over-fly distance at a linear via (default ¼ of the shorter segment)")] = None,
-    orientation: Annotated[str, typer.Option("--orientation", help="slerp | axis-angle | euler")] = "slerp",
+    orientation: Annotated[str, typer.Option("--orientation", help=" | ".join(ORIENTATION_METHODS))] = "slerp",
     period: Annotated[float, typer.Option("--period", help="generator period, s")] = 0.01,
     micro_period: Annotated[float, typer.Option("--micro-period", help="controller period, s")] = 0.001,
     config: Annotated[str | None, typer.Option("--config", help="configuration flags, e.g. 'S E W'")] = None,

@@ -18,6 +18,7 @@ from rich.console import Console
 from rich.table import Table
 
 from ..errors import InvalidInput, LimitViolation
+from ..joint import METHODS, SPLINE_ENDS
 from .app import commands as new_commands
 from .motion_outputs import (
     OutOpt,
@@ -43,7 +44,6 @@ __all__ = ["interpolate_command"]
 commands = new_commands()
 
 #: `motionstack.joint.METHODS`, spelt out for the help (tests/cli/test_startup.py checks they agree).
-_METHODS = ("polynomial", "cubic", "spline", "lspb", "tvp", "353", "434")
 
 _ORDERS = ("velocity", "acceleration", "jerk")
 _TIME_HEADERS = ("t", "time", "times")
@@ -190,9 +190,9 @@ def _write_samples(traj: InterpolatedTrajectory, path: Path, rate: float, deg: b
 def interpolate_command(
     q: Annotated[list[str], typer.Option("--q", help="knot positions of one joint, comma-separated (repeat per joint), or a CSV file (rows = knots, columns = joints, optional 't' column)")],
     t: Annotated[str | None, typer.Option("--t", help="knot times, s, comma-separated (omit with --vmax/--amax: fastest timing)")] = None,
-    method: Annotated[str, typer.Option("--method", help=" | ".join(_METHODS))] = "spline",
+    method: Annotated[str, typer.Option("--method", help=" | ".join(METHODS))] = "spline",
     v: Annotated[list[str] | None, typer.Option("--v", help="cubic: knot velocities of one joint; spline/353/434: start,end velocity (repeat per joint)")] = None,
-    bc: Annotated[str, typer.Option("--bc", help="spline ends: clamped | natural | periodic")] = "clamped",
+    bc: Annotated[str, typer.Option("--bc", help="spline ends: " + " | ".join(SPLINE_ENDS))] = "clamped",
     acc: Annotated[str | None, typer.Option("--acc", help="lspb: blend acceleration; tvp: acceleration bound (one or per joint)")] = None,
     accel_time: Annotated[float | None, typer.Option("--accel-time", help="tvp: common ramp time, s")] = None,
     exact_via: Annotated[bool, typer.Option("--exact-via", help="lspb: pass exactly through the via points [Niku, Fig. 5.9]")] = False,

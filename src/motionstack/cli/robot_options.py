@@ -40,6 +40,7 @@ from typing import TYPE_CHECKING, Annotated
 import typer
 
 from ..errors import AssumedLimitsWarning, InvalidInput, LimitWarning
+from ..robot import ROBOT_NAMES
 from .parsing import DEG, parse_floats
 
 if TYPE_CHECKING:
@@ -54,7 +55,7 @@ __all__ = ["HELP", "LimitsOpt", "RobotOpt", "TipOpt", "UrdfOpt", "joint_values",
            "show_joints", "warn_assumed_limits"]
 
 HELP = "see `motionstack robots --help` and motionstack.cli.robot_options"
-_NAMES = "puma560, ur5, planar2r, planar3r, scara, arm7"
+_NAMES = ", ".join(ROBOT_NAMES)
 
 RobotOpt = Annotated[str | None, typer.Option(
     "--robot", "-r", help=f"Built-in robot model: {_NAMES} (or --urdf).", show_default=False)]

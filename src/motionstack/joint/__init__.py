@@ -21,13 +21,15 @@ _EXPORTS = {
     "IllConditioned": "polynomial_fit",
     "InterpolatedTrajectory": "interpolated",
     "LAW_NAMES": "point_to_point_motion",
-    "METHODS": "interpolation",
+    "METHODS": "interpolation_methods",
     "METHOD_OPTIONS": "interpolation",
-    "Method": "interpolation",
+    "Method": "interpolation_methods",
     "MotionState": "online",
     "OnlineGenerator": "online",
     "OnlineStep": "online",
     "PointToPoint": "point_to_point_motion",
+    "SPLINE_ENDS": "interpolation_methods",
+    "SplineEnds": "interpolation_methods",
     "TravelTimeResult": "travel_time",
     "WaypointMotion": "waypoints",
     "interpolate": "interpolation",
@@ -50,6 +52,8 @@ __all__ = [
     "OnlineGenerator",
     "OnlineStep",
     "PointToPoint",
+    "SPLINE_ENDS",
+    "SplineEnds",
     "TravelTimeResult",
     "WaypointMotion",
     "interpolate",
@@ -64,7 +68,8 @@ __getattr__, __dir__ = lazy_exports(__name__, globals(), _EXPORTS)
 
 if TYPE_CHECKING:  # the names as static analysers and the API docs see them
     from .interpolated import InterpolatedTrajectory
-    from .interpolation import METHOD_OPTIONS, METHODS, Method, interpolate
+    from .interpolation import METHOD_OPTIONS, interpolate
+    from .interpolation_methods import METHODS, SPLINE_ENDS, Method, SplineEnds
     from .online import MotionState, OnlineGenerator, OnlineStep
     from .point_to_point_batch import point_to_point_durations
     from .point_to_point_motion import LAW_NAMES, PointToPoint, point_to_point

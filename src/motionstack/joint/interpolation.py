@@ -20,7 +20,7 @@ tvp        overlapping trapezoidal velocity profiles              near
 from __future__ import annotations
 
 from types import MappingProxyType
-from typing import Any, Literal, get_args
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -32,6 +32,7 @@ from ..validation import FloatArray, as_positive_scalar, as_positive_vector, che
 from .blends import default_blend_acceleration, lspb
 from .cubic import as_knot_velocities, piecewise_cubic
 from .interpolated import InterpolatedTrajectory
+from .interpolation_methods import METHODS, Method
 from .knots import Knots, as_knot_times, as_knot_vector, as_limits, as_points
 from .overlap import tvp_from_limits, tvp_given_times
 from .polynomial_fit import vandermonde_polynomial, warn_if_ill_conditioned
@@ -39,10 +40,8 @@ from .segment_timing import fastest_uniform, rest_to_rest_durations
 from .spline import SPLINE_ENDS, check_periodic, cubic_spline
 from .three_segment import THREE_SEGMENT_DEGREES, three_segment
 
-__all__ = ["METHODS", "METHOD_OPTIONS", "Method", "interpolate"]
+__all__ = ["METHOD_OPTIONS", "interpolate"]
 
-Method = Literal["polynomial", "cubic", "spline", "lspb", "tvp", "353", "434"]
-METHODS: tuple[str, ...] = get_args(Method)
 
 #: Keyword options each method accepts (besides ``limits``).
 METHOD_OPTIONS: dict[str, tuple[str, ...]] = {

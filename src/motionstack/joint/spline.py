@@ -22,8 +22,6 @@ once (one right-hand side column per joint). The results agree with
 
 from __future__ import annotations
 
-from typing import Literal, get_args
-
 import numpy as np
 from scipy.linalg import solve_banded
 
@@ -31,12 +29,11 @@ from ..errors import InvalidInput
 from ..timing import PiecewisePolynomial
 from ..validation import FloatArray
 from .cubic import cubic_coefficients
+from .interpolation_methods import SPLINE_ENDS, SplineEnds
 from .knots import Knots
 
-__all__ = ["SPLINE_ENDS", "spline_velocities", "cubic_spline", "check_periodic"]
+__all__ = ["spline_velocities", "cubic_spline", "check_periodic"]
 
-SplineEnds = Literal["clamped", "natural", "periodic"]
-SPLINE_ENDS: tuple[str, ...] = get_args(SplineEnds)
 _PERIODIC_RTOL = 1e-12  # first and last point must agree to this (relative to max(1, |q|))
 
 

@@ -43,7 +43,7 @@ _EXPORTS = {
     "PlanarThreeLink": "closed_form",
     "PlanarTwoLink": "closed_form",
     "Puma": "closed_form",
-    "ROBOT_NAMES": "builtin_models",
+    "ROBOT_NAMES": "names",
     "Robot": "robot",
     "SINGULARITY_SINE": "closed_form",
     "Scara": "closed_form",
@@ -89,7 +89,6 @@ __getattr__, __dir__ = lazy_exports(__name__, globals(), _EXPORTS)
 
 if TYPE_CHECKING:  # the names as static analysers and the API docs see them
     from .assumed_limits import assumed_limits_summary
-    from .builtin_models import ROBOT_NAMES
     from .chain import KinematicChain
     from .closed_form import (
         SINGULARITY_SINE,
@@ -113,6 +112,7 @@ if TYPE_CHECKING:  # the names as static analysers and the API docs see them
     from .inertia import LinkInertia
     from .kinematics import TASK_AXES, violations_summary
     from .loading import load_robot
+    from .names import ROBOT_NAMES
     from .pinocchio_model import GRAVITY
     from .robot import Robot
     from .units import display_scale

@@ -22,7 +22,7 @@ from .inertia import LinkInertia
 from .robot import Robot
 from .urdf import bundled_urdf
 
-__all__ = ["ROBOT_NAMES"]
+__all__: list[str] = []
 
 _DEG = np.pi / 180.0
 
@@ -204,9 +204,6 @@ _BUILDERS: dict[str, Callable[[], Robot]] = {
     "arm7": _arm7,
 }
 
-#: Every built-in robot name :func:`~motionstack.robot.load_robot` accepts: the DH models
-#: and the bundled URDF arm ``arm7``.
-ROBOT_NAMES: tuple[str, ...] = tuple(_BUILDERS)
 
 
 def _build_builtin(name: str) -> Robot:

@@ -6,7 +6,8 @@ import os
 from pathlib import Path
 
 from ..errors import InvalidInput
-from .builtin_models import ROBOT_NAMES, _build_builtin
+from .builtin_models import _build_builtin
+from .names import ROBOT_NAMES
 from .robot import Robot
 
 __all__ = ["load_robot"]
