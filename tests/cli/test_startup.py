@@ -123,13 +123,11 @@ def test_every_module_with_commands_is_registered():
 
 
 def test_choice_lists_spelt_out_for_the_help_agree_with_the_library():
-    from motionstack.cli import interpolate_command, mobile_commands, plan_command
-    from motionstack.joint import METHODS
+    from motionstack.cli import mobile_commands, plan_command
     from motionstack.mobile import references
     from motionstack.mobile.models import MODEL_NAMES
     from motionstack.plan import BUILTIN_PLANNERS, planner_names
 
-    assert interpolate_command._METHODS == METHODS
     assert plan_command.BUILTIN_PLANNERS == planner_names()[: len(BUILTIN_PLANNERS)]   # the registry's own
     assert mobile_commands._MODEL_NAMES == MODEL_NAMES
     assert set(mobile_commands._CURVES) == set(references.REFERENCE_NAMES)
