@@ -45,7 +45,7 @@ def main() -> None:
               f"{np.degrees(traj.max_knot_error):9.3f}{np.degrees(peak['velocity'][0]):9.3f}"
               f"{np.degrees(peak['acceleration'][0]):9.3f}   " + " ".join(f"{x:7.3f}" for x in v))
         if args.out:
-            from motionstack.viz.interpolation_figure import plot_interpolation
+            from motionstack.viz import plot_interpolation
 
             args.out.mkdir(parents=True, exist_ok=True)
             name = label.replace(" ", "_").replace("(", "").replace(")", "")
