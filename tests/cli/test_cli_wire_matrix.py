@@ -127,7 +127,7 @@ def test_ptp(capsys, robot_args):
     assert code == 0, err
     doc = strict(out)
     assert doc["robot"] is not None and doc["duration"] > 0
-    ratios = [r for n in ("velocity", "acceleration", "jerk") for r in doc["peak_ratio"][n] if r is not None]
+    ratios = [r for n in ("velocity", "acceleration", "jerk") for r in doc["peak_fractions"][n] if r is not None]
     assert ratios and max(ratios) <= PEAK_SLACK
     assert max(ratios) == pytest.approx(1.0, abs=1e-6)      # the binding joint reaches its limit
     assert doc["binding_joint"] is None or 1 <= doc["binding_joint"] <= arm.dof

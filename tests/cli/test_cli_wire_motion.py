@@ -76,7 +76,7 @@ def test_retime_report_animation_and_robot_options(capsys, tmp_path, waypoints):
                          "--grid", "100", "--report", html, "--animate", gif, "--animate-frames", "4", "--json")
     assert code == 0, err
     doc = strict(out)
-    assert max(doc["peak_ratio"]["velocity"]) == pytest.approx(1.0, abs=1e-6)   # the file's 1 rad/s binds
+    assert max(doc["peak_fractions"]["velocity"]) == pytest.approx(1.0, abs=1e-6)   # the file's 1 rad/s binds
     assert has_inline_plotly(html) and "torque" in html.read_text()
     assert gif_frames(gif) == 4
 

@@ -48,7 +48,7 @@ def test_ptp_csv_header_carries_the_units_of_a_robot(capsys, tmp_path):
     assert header[-6:] == ["x_mm", "y_mm", "z_mm", "A_deg", "B_deg", "C_deg"]     # the TCP pose of each sample
     np.testing.assert_allclose(table.tcp[:, :3], load_robot("scara").fk(table.q)[:, :3, 3], atol=1e-9)
     # the robot's limits timed the move (no --vmax/--amax given) and hold
-    assert max(max(v for v in doc["peak_ratio"][n] if v is not None) for n in ("velocity", "acceleration")) \
+    assert max(max(v for v in doc["peak_fractions"][n] if v is not None) for n in ("velocity", "acceleration")) \
         == pytest.approx(1.0, abs=1e-9)
 
 
@@ -57,7 +57,7 @@ def test_ptp_json_numbers_joints_from_one_and_is_strict(capsys):
     assert code == 0
     doc = strict(out)
     assert doc["binding_joint"] == 2 and [j["joint"] for j in doc["joints"]] == [1, 2]
-    assert doc["peak_ratio"]["jerk"] == [None, None]          # no jerk limit: undefined, not NaN
+    assert doc["peak_fractions"]["jerk"] == [None, None]          # no jerk limit: undefined, not NaN
     assert doc["units"]["duration"] == "s" and doc["units"]["peak"]["acceleration"] == ["rad/s²", "rad/s²"]
     code, out, _ = run(capsys, "ptp", "--q0", "0,0", "--q1", "1,-2", "--duration", "3", "--json")
     doc = strict(out)

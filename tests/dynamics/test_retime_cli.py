@@ -20,7 +20,7 @@ def test_retime_json_plot_and_csv(tmp_path):
     data = json.loads(r.output)
     assert data["duration"] > 0.5
     assert data["binding"][0]["s_from"] == 0.0 and data["binding"][-1]["s_to"] == 1.0
-    assert max(data["peak_ratio"]["velocity"]) <= 1 + 1e-9 and max(data["peak_ratio"]["acceleration"]) > 0.999
+    assert max(data["peak_fractions"]["velocity"]) <= 1 + 1e-9 and max(data["peak_fractions"]["acceleration"]) > 0.999
     assert png.stat().st_size > 10_000
     table = np.loadtxt(out, delimiter=",", skiprows=1)
     assert table.shape[1] == 1 + 18 + 6 and abs(table[-1, 0] - data["duration"]) < 1e-9   # t, q, q̇, q̈, TCP x…C

@@ -209,7 +209,7 @@ def move(
         if report is not None:
             write_motion_report(outputs.path("--report"), result.samples, title=what, robot=arm, limits=arm.limits,
                                 units=joint_units(arm.joint_types, deg=deg, mm=mm),
-                                peaks=_largest_fractions(result.report),
+                                peak_fractions=_largest_fractions(result.report),
                                 warnings=warnings, max_frames=animate_frames,
                                 summary={"path length": f"{pose_traj.path_length:.6g} m",
                                          "max path deviation": f"{result.max_path_deviation * 1e3:.4g} mm",

@@ -165,7 +165,7 @@ def write_table(path: os.PathLike[str] | str, samples: JointSamples, *, joint_ty
 def write_motion_report(path: os.PathLike[str] | str, samples: JointSamples, *, title: str, robot: Robot | None = None,
                         limits: Any = None, joint_types: Sequence[str] | None = None,
                         units: Sequence[str] | str | None = None, joint_labels: Sequence[str] | None = None,
-                        peaks: Mapping[str, float | None] | None = None, warnings: Sequence[str] = (),
+                        peak_fractions: Mapping[str, float | None] | None = None, warnings: Sequence[str] = (),
                         summary: Mapping[str, Any] | None = None, torque: Any = None, max_frames: int = 120,
                         obstacles: tuple[Any, Any] = (None, None)) -> None:
     """The HTML report of one sampled motion (:func:`motionstack.viz.write_report`); the 3-D view with a robot.
@@ -174,7 +174,7 @@ def write_motion_report(path: os.PathLike[str] | str, samples: JointSamples, *, 
     """
     from ..viz import write_report
 
-    result = SimpleNamespace(samples=samples, peak_fractions=dict(peaks or {}), warnings=list(warnings), torque=torque)
+    result = SimpleNamespace(samples=samples, peak_fractions=dict(peak_fractions or {}), warnings=list(warnings), torque=torque)
     write_report(path, result, title=title, limits=limits,
                  joint_types=joint_types if joint_types is not None else (robot.joint_types if robot else None),
                  units=units, joint_labels=joint_labels,

@@ -238,7 +238,7 @@ def plan_command(
                      if getattr(lim, n) is not None}
             write_motion_report(outputs.path("--report"), smp, title=f"{title}, timed to {traj.duration:.4g} s",
                                 robot=arm, limits=lim, units=joint_units(arm.joint_types, deg=deg, mm=mm),
-                                peaks=peaks, max_frames=animate_frames, obstacles=_obstacles(scene),
+                                peak_fractions=peaks, max_frames=animate_frames, obstacles=_obstacles(scene),
                                 summary={"status": res.status.name, "planner": res.planner,
                                          "clearance": f"{res.clearance * 1e3:.4g} mm",
                                          "waypoints": res.path.shape[0],

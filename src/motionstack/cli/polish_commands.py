@@ -229,7 +229,7 @@ def path_command(
         title = f"{arm.name}: polishing path through {xyzabc.shape[0]} points, {res.duration:.3g} s" if res else ""
         if report is not None:
             write_motion_report(outputs.path("--report"), res.samples, title=title, robot=arm, limits=arm.limits,
-                                units=joint_units(arm.joint_types, deg=deg, mm=mm), peaks=fractions,
+                                units=joint_units(arm.joint_types, deg=deg, mm=mm), peak_fractions=fractions,
                                 warnings=res.warnings, max_frames=animate_frames,
                                 summary={"max path deviation": f"{res.max_path_deviation * 1e3:.4g} mm"})
         if animate is not None:

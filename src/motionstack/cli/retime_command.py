@@ -186,7 +186,7 @@ def retime_command(
         if report is not None:
             worst = {name: max(p) for name, p in peaks.items()}
             write_motion_report(outputs.path("--report"), smp, title=title, robot=robot, limits=limits,
-                                peaks=worst, torque=torque, max_frames=animate_frames,
+                                peak_fractions=worst, torque=torque, max_frames=animate_frames,
                                 summary={"grid intervals": grid, "repairs": res.repairs,
                                          "optimality gap": f"{res.optimality_gap:.3g}",
                                          "binding": ", ".join(f"{g['binding']} on s ∈ [{g['s_from']:.3g}, {g['s_to']:.3g}]"
@@ -196,10 +196,10 @@ def retime_command(
     written = len(t) if out is not None else 0
     if as_json:
         typer.echo(dumps({"robot": robot.name, "duration": res.duration, "grid": grid, "repairs": res.repairs,
-                          "optimality_gap": res.optimality_gap, "peak_ratio": peaks, "binding": segs,
+                          "optimality_gap": res.optimality_gap, "peak_fractions": peaks, "binding": segs,
                           "samples_written": written,
                           "units": {"duration": "s", "optimality_gap": "fraction of the lower bound on the duration",
-                                    "peak_ratio": "per joint (joint 1 first), fraction of its limit",
+                                    "peak_fractions": "per joint (joint 1 first), fraction of its limit",
                                     "binding": "s_from, s_to: path parameter of the waypoint spline (waypoints at "
                                                "0 … 1 or their 's' column); joint from 1 (null for the tool); "
                                                "fraction: largest fraction of the limit on the run",

@@ -276,7 +276,7 @@ def ptp(
         if report is not None:
             worst = {n: max((r for r in ratio[n] if r is not None), default=None) for n in _ORDERS}
             write_motion_report(outputs.path("--report"), smp, title=title, robot=arm, limits=used, joint_types=types,
-                                units=units, joint_labels=names, peaks=worst, max_frames=animate_frames,
+                                units=units, joint_labels=names, peak_fractions=worst, max_frames=animate_frames,
                                 summary={"binding": binding + (f" of joint {binding_joint}" if binding_joint else "")})
         if animate is not None:
             write_animation(outputs.path("--animate"), smp, arm, title=title, max_frames=animate_frames)
@@ -284,10 +284,10 @@ def ptp(
         typer.echo(dumps({
             "law": law, "robot": None if arm is None else arm.name, "duration": traj.duration,
             "binding": binding, "binding_joint": binding_joint, "sync": traj.sync,
-            "peak": peaks, "peak_ratio": ratio,
+            "peak": peaks, "peak_fractions": ratio,
             "joints": [{"joint": j + 1, "name": names[j], "unit": units[j], "q0": float(start[j]), "q1": float(goal[j])}
                        for j in range(dof)],
-            "units": {"duration": "s", "peak": _peak_units(units), "peak_ratio": "fraction of the joint's limit "
+            "units": {"duration": "s", "peak": _peak_units(units), "peak_fractions": "fraction of the joint's limit "
                       "(null: no limit)", "binding_joint": "joint number from 1 (null: no single joint)",
                       "joints": "q0/q1 in each joint's unit"},
         }))
