@@ -26,7 +26,7 @@ from ..errors import InvalidInput, LimitViolation, Singularity, Unreachable
 from ..limits import ConstraintReport, JointDerivativeConstraint, evaluate, joint_constraints
 from ..robot import IKStatus, Robot
 from ..spatial import Configuration, pose_distance, pose_to_position
-from ..timing import extrema
+from ..timing import Extrema, extrema
 from ..trajectory import JointSamples, TrajectoryResult
 from ..validation import FloatArray, as_positive_scalar, check_choice
 from .micro_interpolation import JointSpline, micro_interpolate
@@ -91,17 +91,19 @@ class FollowResult(TrajectoryResult):
                 f"binding: {'—' if b is None else b.describe()}, {len(self.warnings)} warning(s))")
 
 
-def _exact_report(robot: Robot, spline: JointSpline, samples: JointSamples) -> ConstraintReport:
-    """The joint velocity and acceleration limits on ``samples`` and on the spline's exact extrema of q̇, q̈."""
+def _exact_report(robot: Robot, spline: JointSpline, found: dict[int, Extrema]) -> ConstraintReport:
+    """The joint velocity and acceleration limits at the spline's exact extrema of q̇ and q̈.
+
+    ``found`` holds the extrema already computed per derivative order (the rest are computed
+    here). The extrema bound every sample of the spline, so the peaks, fractions and binding
+    are those of the whole motion, at a cost independent of its length.
+    """
     cons = joint_constraints(robot.limits, quantities=("velocity", "acceleration"),
                              units=tuple("rad" if j == "revolute" else "m" for j in robot.joint_types))
-    at = [np.concatenate([e.t_low, e.t_high]) for order in (1, 2) for e in (extrema(spline, order),)]
-    t_ext = np.clip(np.concatenate(at), 0.0, spline.duration)
-    ext = spline.sample(t_ext)
-    order = np.argsort(np.concatenate([samples.t, t_ext]), kind="stable")
-    both = JointSamples(*(np.concatenate([getattr(samples, f), getattr(ext, f)])[order]
-                          for f in ("t", "q", "qd", "qdd", "qddd")))
-    return evaluate(cons, both)
+    at = [np.concatenate([e.t_low, e.t_high]) for order in (1, 2)
+          for e in (found[order] if order in found else extrema(spline, order),)]
+    t_ext = np.unique(np.clip(np.concatenate(at), 0.0, spline.duration))
+    return evaluate(cons, spline.sample(t_ext))
 
 
 def _pose_text(T: FloatArray) -> str:
@@ -327,8 +329,9 @@ def follow(
         micro_res = micro_interpolate(t, q, period=micro_period, v0=qd_ends[0], v1=qd_ends[1])
         spline, samples = micro_res.trajectory, micro_res.samples
         # exact peaks of the spline's pieces, as ratios to the limits and the stretch they need
-        ratios = {c.quantity: float(np.max(c.ratio_of_extrema(e.low, e.high)))  # signed bounds: per side
-                  for c in kinematic for e in (extrema(spline, c.order),)}
+        found = {c.order: extrema(spline, c.order) for c in kinematic}
+        ratios = {c.quantity: float(np.max(c.ratio_of_extrema(found[c.order].low, found[c.order].high)))
+                  for c in kinematic}  # signed bounds: per side
         k = max((c.scale_for_ratio(ratios[c.quantity]) for c in kinematic), default=1.0)
         if k <= 1.0 + 1e-9:
             break
@@ -365,4 +368,4 @@ def follow(
     d, ang = pose_distance(T_fk, T_path)
     return FollowResult(trajectory=spline, t_generator=t, q_generator=q, samples=samples, time_scale=total_scale,
                         max_path_deviation=float(np.max(d)), max_orientation_deviation=float(np.max(ang)),
-                        report=_exact_report(robot, spline, samples), config=cfg, warnings=tuple(warnings))
+                        report=_exact_report(robot, spline, found), config=cfg, warnings=tuple(warnings))
