@@ -15,15 +15,9 @@ from collections.abc import Callable
 
 import numpy as np
 
-from motionstack.cartesian import (
-    Arc,
-    CartesianLimits,
-    CompositePath,
-    Line,
-    SlerpInterpolation,
-    plan_pose_trajectory,
-)
+from motionstack.cartesian import Arc, CompositePath, Line, SlerpInterpolation, plan_pose_trajectory
 from motionstack.execute import FollowResult, follow
+from motionstack.limits import CartesianLimits
 from motionstack.robot import load_robot
 
 

@@ -12,15 +12,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from motionstack.cartesian import (
-    Arc,
-    CartesianLimits,
-    Line,
-    SlerpInterpolation,
-    overfly,
-    plan_pose_trajectory,
-)
+from motionstack.cartesian import Arc, Line, SlerpInterpolation, overfly, plan_pose_trajectory
 from motionstack.execute import follow
+from motionstack.limits import CartesianLimits
 from motionstack.robot import load_robot
 from motionstack.spatial import rotz
 

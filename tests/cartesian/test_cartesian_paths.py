@@ -10,7 +10,6 @@ from motionstack import InvalidInput
 from motionstack.cartesian import (
     Arc,
     AxisAngleInterpolation,
-    CartesianLimits,
     Circle,
     ConstantOrientation,
     EulerInterpolation,
@@ -22,6 +21,7 @@ from motionstack.cartesian import (
     plan_pose_trajectory,
     polyline,
 )
+from motionstack.limits import CartesianLimits
 
 POS_ATOL = 1e-4  # m: REFERENCE prints four decimals
 FD = 1e-6

@@ -6,7 +6,6 @@ import pytest
 from motionstack import InvalidInput
 from motionstack.cartesian import (
     Arc,
-    CartesianLimits,
     ConstantOrientation,
     Line,
     OverflownPoses,
@@ -21,6 +20,7 @@ from motionstack.cartesian import (
     plan_pose_trajectory,
     polyline,
 )
+from motionstack.limits import CartesianLimits
 
 LIM = CartesianLimits(linear_velocity=0.2, linear_acceleration=1.0, linear_jerk=10.0,
                       angular_velocity=1.0, angular_acceleration=3.0)

@@ -7,16 +7,10 @@ import pytest
 from typer.testing import CliRunner
 
 from motionstack import InvalidInput, LimitViolation, Singularity, Unreachable
-from motionstack.cartesian import (
-    Arc,
-    CartesianLimits,
-    Line,
-    SlerpInterpolation,
-    Stationary,
-    plan_pose_trajectory,
-)
+from motionstack.cartesian import Arc, Line, SlerpInterpolation, Stationary, plan_pose_trajectory
 from motionstack.cli import app
 from motionstack.execute import follow, micro_interpolate
+from motionstack.limits import CartesianLimits
 from motionstack.robot import load_robot
 
 PUMA = load_robot("puma560")

@@ -4,15 +4,9 @@ import numpy as np
 import pytest
 
 from motionstack import InvalidInput
-from motionstack.cartesian import (
-    CartesianLimits,
-    SlerpInterpolation,
-    TimeWarpedPose,
-    plan_pose_trajectory,
-    polyline,
-)
+from motionstack.cartesian import SlerpInterpolation, TimeWarpedPose, plan_pose_trajectory, polyline
 from motionstack.execute import follow
-from motionstack.limits import evaluate, joint_constraints
+from motionstack.limits import CartesianLimits, evaluate, joint_constraints
 from motionstack.robot import load_robot
 
 PUMA = load_robot("puma560")

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from motionstack.cartesian import CartesianLimits, Line, SlerpInterpolation, plan_pose_trajectory
+from motionstack.cartesian import Line, SlerpInterpolation, plan_pose_trajectory
 from motionstack.execute import (
     ExecutionSettings,
     JointSpline,
@@ -17,7 +17,7 @@ from motionstack.execute import (
     sample_timeline,
 )
 from motionstack.execute.run_report import ReportReducer
-from motionstack.limits import Binding, JointLimits, evaluate, joint_constraints
+from motionstack.limits import Binding, CartesianLimits, JointLimits, evaluate, joint_constraints
 from motionstack.program.instructions import JointTarget
 from motionstack.robot import load_robot
 from motionstack.timing import PiecewisePolynomial

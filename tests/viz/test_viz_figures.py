@@ -10,8 +10,9 @@ import pytest
 from viz_inputs import LIMITS, move_samples, run_result
 
 from motionstack import InvalidInput
-from motionstack.cartesian import Arc, CartesianLimits, ConstantOrientation, plan_pose_trajectory
+from motionstack.cartesian import Arc, ConstantOrientation, plan_pose_trajectory
 from motionstack.joint import interpolate
+from motionstack.limits import CartesianLimits
 from motionstack.trajectory import JointSamples
 from motionstack.viz.cartesian_figure import cartesian_move_figure, plot_cartesian_move
 from motionstack.viz.display_units import joint_display

@@ -11,7 +11,6 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from ..lazy_exports import lazy_exports
-from ..limits import CartesianLimits
 
 _EXPORTS = {
     "AREA_FORMS": "ruled",
@@ -57,7 +56,6 @@ __all__ = [
     "Arc",
     "AxisAngleInterpolation",
     "BaseCurve",
-    "CartesianLimits",
     "Circle",
     "CompositePath",
     "ConstantOrientation",

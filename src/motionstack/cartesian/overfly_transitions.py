@@ -222,7 +222,8 @@ class OverflownPoses:
     Examples
     --------
     >>> import numpy as np
-    >>> from motionstack.cartesian import CartesianLimits, ConstantOrientation, Line, plan_pose_trajectory
+    >>> from motionstack.cartesian import ConstantOrientation, Line, plan_pose_trajectory
+    >>> from motionstack.limits import CartesianLimits
     >>> lim = CartesianLimits(linear_velocity=0.1, linear_acceleration=1.0)
     >>> R = ConstantOrientation(np.eye(3))
     >>> a = plan_pose_trajectory(Line([0, 0, 0], [0.1, 0, 0]), R, lim)

@@ -52,7 +52,8 @@ class PoseSamples(Samples):
     Examples
     --------
     >>> import numpy as np
-    >>> from motionstack.cartesian import CartesianLimits, Line, ConstantOrientation, plan_pose_trajectory
+    >>> from motionstack.cartesian import Line, ConstantOrientation, plan_pose_trajectory
+    >>> from motionstack.limits import CartesianLimits
     >>> tr = plan_pose_trajectory(Line([0, 0, 0], [0.1, 0, 0]), ConstantOrientation(np.eye(3)),
     ...                           CartesianLimits(linear_velocity=0.1, linear_acceleration=1.0))
     >>> ps = tr.sample([0.0, tr.duration])
@@ -115,7 +116,8 @@ class TimeScaledPose:
     Examples
     --------
     >>> import numpy as np
-    >>> from motionstack.cartesian import CartesianLimits, Line, ConstantOrientation, plan_pose_trajectory
+    >>> from motionstack.cartesian import Line, ConstantOrientation, plan_pose_trajectory
+    >>> from motionstack.limits import CartesianLimits
     >>> tr = plan_pose_trajectory(Line([0, 0, 0], [0.1, 0, 0]), ConstantOrientation(np.eye(3)),
     ...                           CartesianLimits(linear_velocity=0.1, linear_acceleration=1.0))
     >>> round(TimeScaledPose(tr, 2.0).duration / tr.duration, 12)

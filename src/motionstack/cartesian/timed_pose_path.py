@@ -146,7 +146,8 @@ def plan_pose_trajectory(
     Examples
     --------
     >>> import numpy as np
-    >>> from motionstack.cartesian import CartesianLimits, Line, ConstantOrientation
+    >>> from motionstack.cartesian import Line, ConstantOrientation
+    >>> from motionstack.limits import CartesianLimits
     >>> tr = plan_pose_trajectory(Line([0, 0, 0], [0.2, 0, 0]), ConstantOrientation(np.eye(3)),
     ...                           CartesianLimits(linear_velocity=0.1, linear_acceleration=1.0))
     >>> round(tr.duration, 6)  # 0.2 m at 0.1 m/s plus one 0.1 s ramp

@@ -133,7 +133,6 @@ def move(
 
     from ..cartesian import (
         Arc,
-        CartesianLimits,
         Line,
         OrientationSpline,
         Stationary,
@@ -143,6 +142,7 @@ def move(
     )
     from ..execute import DEFAULT_CARTESIAN_LIMITS, follow
     from ..io import SampleTable, write_samples
+    from ..limits import CartesianLimits
     from ..spatial import position_to_pose
 
     outputs = motion_outputs(out=out, plot=plot, report=report, animate=animate, animate_frames=animate_frames,

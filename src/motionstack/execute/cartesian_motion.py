@@ -15,7 +15,6 @@ import numpy as np
 
 from ..cartesian import (
     Arc,
-    CartesianLimits,
     Line,
     PoseTrajectory,
     SlerpInterpolation,
@@ -24,6 +23,7 @@ from ..cartesian import (
     plan_pose_trajectory,
 )
 from ..errors import LimitViolation
+from ..limits import CartesianLimits
 from ..program import instructions as ins
 from ..robot import Robot
 from ..spatial import Configuration

@@ -281,7 +281,8 @@ def follow(
     Examples
     --------
     >>> import numpy as np
-    >>> from motionstack.cartesian import CartesianLimits, Line, SlerpInterpolation, plan_pose_trajectory
+    >>> from motionstack.cartesian import Line, SlerpInterpolation, plan_pose_trajectory
+    >>> from motionstack.limits import CartesianLimits
     >>> from motionstack.robot import load_robot
     >>> puma = load_robot("puma560")
     >>> q0 = np.array([0.1, -0.6, 0.3, 0.2, 0.9, 0.1])

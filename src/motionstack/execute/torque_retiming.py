@@ -212,8 +212,8 @@ def retime_for_torque(robot: Robot, traj: Trajectory, limits: JointLimits, *, pe
     >>> fast = point_to_point([0.0, 0.0], [1.5, -1.0], limits=arm.limits, law="trapezoidal")
     >>> weak = arm.with_limits(JointLimits(torque=[2.0, 1.0]))   # N·m; the motion needs 3.5 on joint 1
     >>> res = retime_for_torque(weak, fast, arm.limits)
-    >>> res.retimed, res.factor > 1.0, res.joint, res.report.binding.quantity
-    (True, True, 1, 'torque')
+    >>> res.retimed, res.factor > 1.0, res.joint, round(float(res.report.peak_fractions()["torque"][0]), 3)
+    (True, True, 1, 0.995)
     >>> retime_for_torque(arm, fast, arm.limits).factor         # within the real limits: unchanged
     1.0
     """
