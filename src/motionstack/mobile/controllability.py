@@ -97,7 +97,7 @@ class AccessibilityResult:
         m, the number of input fields.
     holonomic : bool
         True iff every Pfaffian constraint is integrable (rank == m).
-    brackets : list of Bracket
+    brackets : tuple of Bracket
         The fields that raised the rank, in order (g1 … gm first).
     at : ndarray
         Configuration where the rank was evaluated.
@@ -108,7 +108,7 @@ class AccessibilityResult:
     dimension: int
     inputs: int
     holonomic: bool
-    brackets: list[Bracket]
+    brackets: tuple[Bracket, ...]
     at: FloatArray
 
     @property
@@ -210,5 +210,5 @@ def accessibility(model: VehicleModel, *, at: ArrayLike | None = None, seed: int
     rank = basis.shape[1]
     return AccessibilityResult(
         model=getattr(model, "label", model.name), rank=rank, dimension=n, inputs=model.m,
-        holonomic=rank == model.m, brackets=chosen, at=q0,
+        holonomic=rank == model.m, brackets=tuple(chosen), at=q0,
     )
