@@ -15,7 +15,7 @@ import ruckig
 from motionstack import JointLimits
 from motionstack.joint import point_to_point, point_to_point_durations
 from motionstack.limits import Binding
-from motionstack.timing.double_s import double_s
+from motionstack.timing.double_s_profile import double_s
 from motionstack.timing.trapezoidal import trapezoid_time_optimal
 
 

@@ -8,7 +8,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from motionstack import InvalidInput
-from motionstack.timing.double_s import double_s
+from motionstack.timing.double_s_profile import double_s
 from motionstack.timing.trapezoidal import trapezoid, trapezoid_from_cruise, trapezoid_time_optimal
 
 DEG = math.pi / 180
