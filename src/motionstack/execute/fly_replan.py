@@ -5,7 +5,7 @@ The timeline's over-fly (:func:`~.timeline.fly_overlap`) lets the next motion st
 *joint* motions there is an alternative: at the moment the over-fly would start, take the
 first motion's state there (q, q̇, q̈ — it is still moving) and plan the time-optimal,
 jerk-limited motion from that state to the next target (the state-to-state planner of
-:func:`~motionstack.joint.point_to_point_motion` with ``v0``/``a0``, the planner of
+:func:`~motionstack.joint.point_to_point` with ``v0``/``a0``, the planner of
 :class:`~motionstack.joint.OnlineGenerator`). The first motion is cut there, the new one
 starts there: position, velocity and acceleration pass continuously and the jerk stays
 limited (a superposition limits neither the jerk nor, beyond its halvings, the time).

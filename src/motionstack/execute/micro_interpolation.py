@@ -6,7 +6,7 @@ spline (continuous position, velocity and acceleration — the "continuous-accel
 scheme"), clamped to the given end velocities, and sample it at the controller period.
 ``scipy.interpolate.CubicSpline`` computes the spline; it is held as a
 :class:`~motionstack.timing.PiecewisePolynomial`, so its peaks are exact
-(:func:`motionstack.timing.piecewise_extrema.extrema`).
+(:func:`motionstack.timing.extrema`).
 """
 
 from __future__ import annotations

@@ -183,7 +183,7 @@ def run_program_file(
         ``.pdl2`` → pdl2, ``.al`` → al).
     positions : mapping or path-like, optional
         As for :func:`run_program`. Default: ``STEM_positions.yaml`` beside the program,
-        if it exists (:func:`motionstack.io.companions`); pass ``{}`` for none.
+        if it exists (:func:`motionstack.io.companion_files`); pass ``{}`` for none.
     io : SimulatedIO, mapping or path-like, optional
         As for :func:`run_program`. Default: ``STEM_io.yaml`` beside the program, if it
         exists; pass ``{}`` for none.

@@ -191,7 +191,7 @@ class OnlineGenerator:
     Notes
     -----
     Each plan (``sync="time"``) is the synchronised time-optimal motion of
-    :func:`~motionstack.joint.point_to_point_motion` with boundary states: every joint reaches
+    :func:`~motionstack.joint.point_to_point` with boundary states: every joint reaches
     the target state at the same time, which is the slowest joint's minimum. Once it is
     reached, the state continues from the target state at constant acceleration (jerk
     0), as Ruckig's does: at rest for a target at rest. ``reached`` is set on the first

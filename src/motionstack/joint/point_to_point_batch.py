@@ -65,9 +65,9 @@ def point_to_point_durations(
         acceleration bounds, ``double_s`` durations are those of the signed bounds (the
         compiled state-to-state kernel, even rest to rest), the other laws' those of the
         symmetric ``limits.velocity``/``limits.acceleration`` (conservative), as
-        :func:`~motionstack.joint.point_to_point_motion` plans them.
+        :func:`~motionstack.joint.point_to_point` plans them.
     law : str
-        As for :func:`~motionstack.joint.point_to_point_motion`.
+        As for :func:`~motionstack.joint.point_to_point`.
     v0, v1 : array_like, shape (P, dof), optional
         Boundary velocities (``trapezoidal`` and ``double_s`` only), rad/s. With
         ``double_s`` a start velocity may exceed the limit (the motion brakes first).
@@ -77,7 +77,7 @@ def point_to_point_durations(
         profiles and blocked durations, compiled (numba), no Python loop per problem.
 
     Position limits are not part of these durations: where a time-optimal profile would
-    leave a joint's range, :func:`~motionstack.joint.point_to_point_motion` plans a slower one that
+    leave a joint's range, :func:`~motionstack.joint.point_to_point` plans a slower one that
     stays inside, so its duration can be longer than the batch's.
 
     Returns

@@ -6,7 +6,7 @@ trapezoidal/double-S profiles by the multi-axis synchronisation of
 :mod:`motionstack.timing.multi_axis` (which the Cartesian package shares), cubic and
 quintic with boundary states by :mod:`.boundary_polynomial` — verifies it against the
 limits with exact peaks, and returns a :class:`PointToPoint`. Batches of problems:
-:func:`~motionstack.joint.point_to_point_batch.point_to_point_durations`.
+:func:`~motionstack.joint.point_to_point_durations`.
 """
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """Point-to-point double-S motion from any start state to any target state.
 
-The entry is :func:`~motionstack.joint.point_to_point_motion` with ``v0``/``a0``/``v1``/``a1``
+The entry is :func:`~motionstack.joint.point_to_point` with ``v0``/``a0``/``v1``/``a1``
 and law ``double_s``; this module turns its validated :class:`MotionSpec` into the
 synchronised time-optimal motion of :func:`motionstack.timing.state_motion.plan_state_to_state`
 and verifies it.

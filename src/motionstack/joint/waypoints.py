@@ -9,7 +9,7 @@ to minimise the total time. The result is one concatenated
 :class:`~motionstack.timing.piecewise.PiecewisePolynomial` (nine cubic pieces per joint
 and segment), verified against every limit with exact per-piece extrema.
 
-Entry points: :func:`through_waypoints`, and :func:`~motionstack.joint.point_to_point_motion`
+Entry points: :func:`through_waypoints`, and :func:`~motionstack.joint.point_to_point`
 with ``waypoints=``.
 """
 
@@ -112,7 +112,7 @@ def through_waypoints(
         Velocity, acceleration and jerk limits (position limits are held too).
     v0, a0, v1, a1 : array_like, shape (dof,), optional
         Start and target state, rad/s and rad/s² (default rest), as for
-        :func:`~motionstack.joint.point_to_point_motion`.
+        :func:`~motionstack.joint.point_to_point`.
     pass_velocities : array_like, shape (W, dof), optional
         Velocity at each waypoint, rad/s; ``None`` (default) = all free, NaN entries = free
         for that joint at that waypoint. Given entries must satisfy ``|v| ≤ v_max``.

@@ -3,7 +3,7 @@
 :class:`MotionSpec` (built and validated by :func:`motion_spec`) is the problem every
 point-to-point timer reads — :func:`motionstack.timing.multi_axis.synchronize` (laws and
 profiles, shared with the Cartesian package) and
-:func:`motionstack.joint.point_to_point_motion`. :class:`SynchronizedMotion` is their result:
+:func:`motionstack.joint.point_to_point`. :class:`SynchronizedMotion` is their result:
 the trajectory, what bound its duration (a :class:`~motionstack.limits.Binding`), each
 axis's own minimum duration, exact extrema (from the polynomial pieces, or the normalised
 law's/profile's extrema scaled by the displacement) and the constraint report built on them.
@@ -134,7 +134,7 @@ def motion_spec(
     sync: PointToPointSync = "phase",
     accel_time: float | None = None,
 ) -> MotionSpec:
-    """Validate a point-to-point problem (parameters as for :func:`motionstack.joint.point_to_point_motion`).
+    """Validate a point-to-point problem (parameters as for :func:`motionstack.joint.point_to_point`).
 
     Returns
     -------

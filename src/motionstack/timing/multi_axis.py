@@ -1,6 +1,6 @@
 """Multi-axis synchronisation: several axes start and stop together.
 
-The axes are joints for :func:`motionstack.joint.point_to_point_motion` and, for Cartesian
+The axes are joints for :func:`motionstack.joint.point_to_point` and, for Cartesian
 motions, the path length and the rotation angle, which the Cartesian package
 synchronises the same way through :func:`synchronize`: it times the normalised laws
 (cubic, quintic, septic, harmonic, cycloidal; rest to rest) and the trapezoidal and
@@ -74,7 +74,7 @@ def synchronize(spec: MotionSpec) -> SynchronizedMotion:
         if spec.has_boundary_velocity or spec.has_boundary_acceleration:
             raise InvalidInput(
                 f"boundary velocities `v0`/`v1` need law 'trapezoidal' or 'double_s' here, got {spec.law!r} "
-                "— hint: motionstack.joint.point_to_point_motion also takes 'cubic' or 'quintic'"
+                "— hint: motionstack.joint.point_to_point also takes 'cubic' or 'quintic'"
             )
         result = _synchronize_law(spec)
     if spec.limits is not None:

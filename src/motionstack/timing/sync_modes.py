@@ -21,7 +21,7 @@ from typing import Literal, get_args
 __all__ = ["ONLINE_SYNC", "POINT_TO_POINT_SYNC", "SYNC_MODES", "OnlineSync", "PointToPointSync", "Sync"]
 
 Sync = Literal["time", "phase", "none"]
-#: What :func:`motionstack.joint.point_to_point_motion` offers (default ``"phase"``).
+#: What :func:`motionstack.joint.point_to_point` offers (default ``"phase"``).
 PointToPointSync = Literal["phase", "time"]
 #: What :class:`motionstack.joint.OnlineGenerator` offers (default ``"time"``).
 OnlineSync = Literal["time", "none"]

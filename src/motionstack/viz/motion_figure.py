@@ -60,7 +60,7 @@ def motion_profile_figure(
         Position unit(s) per joint ('deg', 'rad', 'mm', 'm').
     events, cycle_times : optional
         A run's event log and cycle times: targets, cycles and fly-by windows are marked
-        (see :func:`motionstack.viz.event_overlay.event_marks`).
+        (see :func:`motionstack.viz.event_marks`).
 
     Raises
     ------
