@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import os
 import warnings
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from typing import Any, Literal
 
 import numpy as np
@@ -278,9 +278,10 @@ class Robot(KinematicsMethods, InverseKinematicsMethods, DynamicsMethods):
 
     @classmethod
     def from_urdf(cls, path: str | os.PathLike[str], *, tip: str | None = None, name: str | None = None,
-                  task_axes: Sequence[str] | None = None, home: ArrayLike | None = None,
-                  assume_limits: bool = True) -> Robot:
-        """A robot from a URDF file (the serial chain of joints from the root link to ``tip``).
+                  locked: Mapping[str, float] | None = None, task_axes: Sequence[str] | None = None,
+                  home: ArrayLike | None = None, assume_limits: bool = True) -> Robot:
+        """A robot from a URDF file: the chain of joints from the root link to ``tip``, carrying
+        every other body (tools past the tip, fingers, side branches) in its dynamics.
 
         Parameters
         ----------
@@ -290,6 +291,12 @@ class Robot(KinematicsMethods, InverseKinematicsMethods, DynamicsMethods):
             Name of the link that is the flange; default: the single leaf of the tree.
         name : str, optional
             Default: the URDF ``<robot name>``.
+        locked : mapping of str to float, optional
+            Values, rad or m, at which joints off the chain (grippers, a torso, the other
+            arm) are held; by default 0 clipped into each joint's range, and a ``<mimic>``
+            joint follows its leader. The bodies they carry ride rigidly on the chain link
+            they hang from, so gravity, inverse and forward dynamics and the mass matrix are
+            those of the whole robot.
         task_axes : sequence of str, optional
             As in :meth:`from_dh`; default all six for six or more joints, else the first
             ``dof`` axes the joints move (:func:`motionstack.robot.task_space.infer_task_axes`:
@@ -320,7 +327,7 @@ class Robot(KinematicsMethods, InverseKinematicsMethods, DynamicsMethods):
         >>> Robot.from_urdf(bundled_urdf("arm7.urdf")).dof
         7
         """
-        spec = read_urdf(path, tip=tip)
+        spec = read_urdf(path, tip=tip, locked=locked)
         robot = cls(spec.chain, name=name or spec.name, limits=spec.limits, inertias=spec.inertias,
                     task_axes=task_axes, description=f"URDF {os.fspath(path)}", home=home)
         if task_axes is None and robot.dof < 6:  # the axes its joints move (robot.task_space)

@@ -3,8 +3,9 @@
 Supported: ``revolute``, ``continuous`` and ``prismatic`` joints with any axis, ``fixed``
 joints (folded into the neighbouring transforms; the inertia of fixed-attached links is
 merged into the moving body they ride on), ``<inertial>`` blocks and ``<limit>``. The path
-from the root link to the tip link is the arm; joints and links off that path (grippers,
-``<mimic>`` fingers) are ignored, and meshes are never opened (kinematics and dynamics only).
+from the root link to the tip link is the arm; the links off that path (tools past the tip,
+``<mimic>`` fingers, side branches) ride on the arm with their joints held still, their
+inertias merged into the arm's bodies (:mod:`.urdf_attachments`); meshes are never opened.
 ``continuous`` joints get the range ±2π (:data:`CONTINUOUS_RANGE`;
 change it with :meth:`Robot.with_limits`). The parser is our own (ElementTree) so that every malformed element is reported with
 its tag and name; pinocchio's own URDF reader gives the same model (tested).
@@ -25,6 +26,7 @@ from ..errors import InvalidInput
 from ..limits import JointLimits
 from .chain import KinematicChain
 from .inertia import LinkInertia
+from .urdf_attachments import LockedValues, attached_bodies
 
 __all__ = ["CONTINUOUS_RANGE", "TOOL_FRAME_PATTERNS", "UrdfSpec", "bundled_urdf", "read_urdf"]
 
@@ -42,6 +44,7 @@ class UrdfSpec:
     chain: KinematicChain
     limits: JointLimits
     inertias: tuple[LinkInertia | None, ...] | None
+    held: tuple[tuple[str, float], ...] = ()
 
 
 def bundled_urdf(filename: str) -> Path:
@@ -194,12 +197,15 @@ def _moving_joint(where: str, el: ET.Element, jtype: str) -> dict:
                        float(_floats(f"{where} <limit>", "effort", get("effort"), 1, (0.0,))[0]))}
 
 
-def read_urdf(path: str | os.PathLike[str], *, tip: str | None = None) -> UrdfSpec:
+def read_urdf(path: str | os.PathLike[str], *, tip: str | None = None,
+              locked: LockedValues | None = None) -> UrdfSpec:
     """Parse a URDF file into a :class:`UrdfSpec` (see the module docstring).
 
-    Only the joints on the chain from the root link to ``tip`` are interpreted: joints off
-    it (grippers, ``<mimic>`` fingers, sensors, unsupported types) are ignored, and
-    ``<visual>``/``<collision>`` meshes (``package://`` URIs) are never opened.
+    The joints on the chain from the root link to ``tip`` are the arm. Every other link —
+    past the tip (flange, gripper, sensors), on fingers or side branches — rides rigidly on
+    the chain body it hangs from, with the joints off the chain held still
+    (:mod:`.urdf_attachments`): its inertia is part of that body's, so the dynamics are the
+    whole robot's. ``<visual>``/``<collision>`` meshes (``package://`` URIs) are never opened.
 
     Parameters
     ----------
@@ -208,6 +214,9 @@ def read_urdf(path: str | os.PathLike[str], *, tip: str | None = None) -> UrdfSp
     tip : str, optional
         The flange link. Default: the one link named like :data:`TOOL_FRAME_PATTERNS`
         (``tool0``, ``flange``, ``*_link8``, ``ee_link``, …), else the single deepest leaf.
+    locked : mapping of str to float, optional
+        Values at which joints off the chain are held, rad or m (default: 0 clipped into
+        each joint's range; a ``<mimic>`` joint follows its leader).
 
     Returns
     -------
@@ -218,7 +227,8 @@ def read_urdf(path: str | os.PathLike[str], *, tip: str | None = None) -> UrdfSp
     InvalidInput
         Unreadable or malformed file, a chain joint of unsupported type or with
         ``<mimic>``, a tree without an obvious tool frame (the message lists the leaves;
-        pass ``tip``), an unknown ``tip``, or a malformed element (named in the message).
+        pass ``tip``), an unknown ``tip``, a malformed element (named in the message), or
+        a ``locked`` joint that is unknown, on the chain, or held outside its range.
     """
     p = Path(os.fspath(path))
     try:
@@ -294,6 +304,7 @@ def read_urdf(path: str | os.PathLike[str], *, tip: str | None = None) -> UrdfSp
     bodies: list[list[tuple[float, np.ndarray, np.ndarray]]] = [[] for _ in range(n)]
     acc = np.eye(4)            # from the current body's link frame to the next joint's parent link
     k = -1                     # index of the moving body we are on (−1: the fixed base)
+    carried: dict[str, tuple[int, np.ndarray]] = {roots[0]: (-1, np.eye(4))}   # link -> (body, pose on it)
     for j in path_joints:
         T_origin = acc @ j["origin"]
         if j["type"] in _MOVING:
@@ -305,13 +316,17 @@ def read_urdf(path: str | os.PathLike[str], *, tip: str | None = None) -> UrdfSp
             acc = np.eye(4)
         else:
             acc = T_origin
-        if k >= 0:
-            inert = _inertial(links[j["child"]])
-            if inert is not None:
-                m, c, Ic = inert
-                R, t = acc[:3, :3], acc[:3, 3]
-                bodies[k].append((m, R @ c + t, R @ Ic @ R.T))
+        carried[j["child"]] = (k, acc.copy())
     between[n] = link_frames[n - 1] @ acc
+    off_chain, held = attached_bodies(repr(str(p)), joints, carried, locked=locked, origin=_origin,
+                                      moving_joint=_moving_joint,
+                                      has_mass=lambda ln: (_inertial(links[ln]) or (0.0,))[0] > 0.0)
+    for body, link, T in [(*carried[j["child"]][:1], j["child"], carried[j["child"]][1]) for j in path_joints] + off_chain:
+        inert = _inertial(links[link]) if body >= 0 else None
+        if inert is not None:
+            m, c, Ic = inert
+            R, t = T[:3, :3], T[:3, 3]
+            bodies[body].append((m, R @ c + t, R @ Ic @ R.T))
     # Inertias were collected in the moving body's link frame (acc is relative to it).
     inertias = tuple(_merge(b) for b in bodies)
     has_mass = any(li is not None and li.mass > 0 for li in inertias)
@@ -322,4 +337,4 @@ def read_urdf(path: str | os.PathLike[str], *, tip: str | None = None) -> UrdfSp
     types = tuple("prismatic" if j["type"] == "prismatic" else "revolute" for j in moving)
     chain = KinematicChain(between, link_frames, types, tuple(j["name"] for j in moving))
     return UrdfSpec(name=root.get("name") or p.stem, chain=chain, limits=limits,
-                    inertias=inertias if has_mass else None)
+                    inertias=inertias if has_mass else None, held=tuple(sorted(held.items())))
