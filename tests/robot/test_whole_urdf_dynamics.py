@@ -177,3 +177,67 @@ def test_a_heavy_finger_that_mimics_an_arm_joint_is_refused(tmp_path):
     mimic = FINGER.replace('<axis xyz="1 0 0"/>', '<axis xyz="1 0 0"/><mimic joint="j1"/>')
     with pytest.raises(InvalidInput, match="mimics 'j1'"):
         _load(_arm_with_gripper(tmp_path, mimic), "tool0")
+
+
+def _ur5_with_part(tmp_path, xyz: str, rpy: str = "0 0 0") -> tuple[Path, Path]:
+    """The UR5 URDF, and a copy whose tool0 carries a fixed 'part' link (2 kg, off-centre)."""
+    src = erd_urdf("ur_description/urdf/ur5_robot.urdf")
+    text = src.read_text()
+    part = f"""<link name="part"><inertial><origin xyz="0.01 -0.02 0.05"/><mass value="2.0"/>
+        <inertia ixx="0.004" iyy="0.005" izz="0.003" ixy="0.0005" ixz="0.0" iyz="0.0002"/></inertial></link>
+      <joint name="part_joint" type="fixed"><parent link="tool0"/><child link="part"/>
+        <origin xyz="{xyz}" rpy="{rpy}"/></joint>
+    </robot>"""
+    with_part = tmp_path / "ur5_part.urdf"
+    with_part.write_text(text[: text.rindex("</robot>")] + part)
+    return src, with_part
+
+
+PART = {"mass": 2.0, "com": (0.01, -0.02, 0.05),
+        "inertia": [[0.004, 0.0005, 0.0], [0.0005, 0.005, 0.0002], [0.0, 0.0002, 0.003]]}
+
+
+def _same_dynamics(a: Robot, b: Robot) -> None:
+    for q, qd, qdd in _states(a, 6, seed=3):
+        np.testing.assert_allclose(a.gravity(q), b.gravity(q), atol=TOL, rtol=0)
+        np.testing.assert_allclose(a.inverse_dynamics(q, qd, qdd), b.inverse_dynamics(q, qd, qdd), atol=TOL, rtol=0)
+        np.testing.assert_allclose(a.mass_matrix(q), b.mass_matrix(q), atol=TOL, rtol=0)
+
+
+def test_a_payload_is_the_same_as_a_body_appended_at_the_tcp(tmp_path):
+    bare, with_part = _ur5_with_part(tmp_path, "0 0 0")
+    _same_dynamics(_load(bare, "tool0").with_payload(PART["mass"], com=PART["com"], inertia=PART["inertia"]),
+                   _load(with_part, "tool0"))
+
+
+def test_a_payload_follows_the_tcp_of_a_tool(tmp_path):
+    """A payload given in the TCP frame of a tool 0.1 m out and turned 90° about z."""
+    bare, with_part = _ur5_with_part(tmp_path, "0 0 0.1", "0 0 1.5707963267948966")
+    T = np.eye(4)
+    T[:3, :3] = [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]
+    T[2, 3] = 0.1
+    tooled = _load(bare, "tool0").with_tool(T)
+    _same_dynamics(tooled.with_payload(PART["mass"], com=PART["com"], inertia=PART["inertia"]),
+                   _load(with_part, "tool0").with_tool(T))
+    assert tooled.with_payload(2.0).payload.mass == 2.0 and tooled.with_payload(0.0).payload is None
+
+
+@pytest.mark.parametrize(("kwargs", "message"), [
+    ({"mass": -1.0}, "mass"),
+    ({"mass": float("nan")}, "mass"),
+    ({"mass": 1.0, "com": (0.0, 0.0)}, "com"),
+    ({"mass": 1.0, "inertia": [[1.0, 0.5, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]}, "symmetric"),
+    ({"mass": 1.0, "inertia": np.diag([1.0, -1.0, 1.0])}, "positive semi-definite"),
+])
+def test_bad_payloads_are_refused(kwargs, message):
+    from motionstack.robot import load_robot
+
+    with pytest.raises(InvalidInput, match=message):
+        load_robot("puma560").with_payload(**kwargs)
+
+
+def test_a_payload_needs_an_inertial_model():
+    from motionstack.robot import load_robot
+
+    with pytest.raises(InvalidInput, match="no inertial model"):
+        load_robot("scara").with_payload(1.0)

@@ -84,6 +84,42 @@ class LinkInertia:
         Iyy = m * L**2 / 12.0
         return cls(mass=m, com=[-L / 2.0, 0.0, 0.0], inertia=np.diag([0.0, Iyy, Iyy]))
 
+    def moved(self, T: ArrayLike) -> LinkInertia:
+        """The same body expressed in another frame, where this body's frame has pose ``T`` (4×4, m).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> T = np.eye(4); T[:3, 3] = [0.0, 0.0, 0.1]
+        >>> LinkInertia.point(2.0, [0.0, 0.0, 0.05]).moved(T).com.tolist()
+        [0.0, 0.0, 0.15000000000000002]
+        """
+        T = as_float_array("T", T)
+        R, p = T[:3, :3], T[:3, 3]
+        return LinkInertia(mass=self.mass, com=R @ self.com + p, inertia=R @ self.inertia @ R.T)
+
+    def combined(self, other: LinkInertia) -> LinkInertia:
+        """The two bodies (both in this frame) as one rigid body: summed mass, common centre, parallel axes.
+
+        Examples
+        --------
+        >>> a, b = LinkInertia.point(1.0, [0.0, 0.0, 0.0]), LinkInertia.point(1.0, [0.2, 0.0, 0.0])
+        >>> c = a.combined(b)
+        >>> c.mass, c.com.tolist(), float(c.inertia[2, 2])
+        (2.0, [0.1, 0.0, 0.0], 0.020000000000000004)
+        """
+        M = self.mass + other.mass
+        if M <= 0.0:
+            return LinkInertia(mass=0.0, com=np.zeros(3), inertia=self.inertia + other.inertia)
+        com = (self.mass * self.com + other.mass * other.com) / M
+
+        def about(body: LinkInertia) -> FloatArray:   # the body's inertia about ``com`` (Steiner)
+            d = body.com - com
+            return body.inertia + body.mass * (d @ d * np.eye(3) - np.outer(d, d))
+
+        total = about(self) + about(other)
+        return LinkInertia(mass=M, com=com, inertia=(total + total.T) / 2.0)
+
     def __repr__(self) -> str:
         return (f"LinkInertia(mass={self.mass!r}, com={self.com.tolist()!r}, "
                 f"inertia={self.inertia.tolist()!r})")

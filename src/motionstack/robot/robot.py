@@ -112,7 +112,7 @@ class Robot(KinematicsMethods, InverseKinematicsMethods, DynamicsMethods):
     __slots__ = (
         "_name", "_chain", "_base", "_tool", "_limits", "_inertias", "_armature", "_solver",
         "_task_axes", "_dh", "_description", "_eff", "_model", "_data", "_tcp",
-        "_ik_model", "_home", "_home_given", "_assumed",
+        "_ik_model", "_home", "_home_given", "_assumed", "_payload",
     )
 
     def __init__(
@@ -131,6 +131,7 @@ class Robot(KinematicsMethods, InverseKinematicsMethods, DynamicsMethods):
         description: str = "",
         home: ArrayLike | None = None,
         assumed_limits: Sequence[str] = (),
+        payload: LinkInertia | None = None,
     ) -> None:
         if not isinstance(chain, KinematicChain):
             raise InvalidInput(f"`chain` must be a KinematicChain, got {type(chain).__name__}")
@@ -157,8 +158,9 @@ class Robot(KinematicsMethods, InverseKinematicsMethods, DynamicsMethods):
         self._dh = dh
         self._description = str(description)
         self._eff = chain.with_ends(self._base, self._tool)
-        self._model, self._tcp = build_pinocchio_model(self._name, self._eff, self._limits, self._inertias,
-                                                       self._armature)
+        self._payload = self._check_payload(payload)
+        self._model, self._tcp = build_pinocchio_model(self._name, self._eff, self._limits,
+                                                       self._carried_inertias(), self._armature)
         self._data = self._model.createData()
         self._ik_model = IKModel.from_robot(self)
         self._home_given = home is not None
@@ -183,6 +185,25 @@ class Robot(KinematicsMethods, InverseKinematicsMethods, DynamicsMethods):
         if bad:
             raise InvalidInput(f"`home` of {self._name} is outside the joint limits: {violations_summary(bad)}")
         return frozen(q)
+
+    def _check_payload(self, payload: LinkInertia | None) -> LinkInertia | None:
+        if payload is None:
+            return None
+        if not isinstance(payload, LinkInertia):
+            raise InvalidInput(f"`payload` must be a LinkInertia, got {type(payload).__name__}")
+        if payload.mass > 0.0 and self._inertias is None:
+            raise InvalidInput(f"{self._name} has no inertial model, so a payload's torques cannot be "
+                               "computed; give the links' inertias (a URDF with <inertial>, or `inertias=`)")
+        return payload
+
+    def _carried_inertias(self) -> tuple[LinkInertia | None, ...] | None:
+        """The links' inertias with the payload (held at the TCP) added to the last link's."""
+        if self._payload is None or self._payload.mass <= 0.0 or self._inertias is None:
+            return self._inertias
+        T_link_tcp = np.linalg.inv(self._eff.link_frames[-1]) @ self._eff.between[-1]
+        held = self._payload.moved(T_link_tcp)
+        last = self._inertias[-1]
+        return (*self._inertias[:-1], held if last is None else last.combined(held))
 
     @staticmethod
     def _check_inertias(inertias: Sequence[LinkInertia | None] | None, n: int) -> tuple[LinkInertia | None, ...] | None:
@@ -354,6 +375,7 @@ class Robot(KinematicsMethods, InverseKinematicsMethods, DynamicsMethods):
             base=self._base, tool=self._tool, solver=self._solver, task_axes=self.task_axes,
             dh=self._dh, description=self._description,
             home=self._home if self._home_given else None, assumed_limits=self._assumed,
+            payload=self._payload,
         )
         kw.update(changes)
         return Robot(self._chain, **kw)
@@ -368,6 +390,49 @@ class Robot(KinematicsMethods, InverseKinematicsMethods, DynamicsMethods):
         The tool is a frame only (no mass); FK, Jacobians and IK refer to its TCP.
         """
         return self._replace(tool=as_pose("T_flange_tcp", T_flange_tcp))
+
+    def with_payload(self, mass: float, *, com: ArrayLike = (0.0, 0.0, 0.0),
+                     inertia: ArrayLike | None = None) -> Robot:
+        """A copy carrying a payload at its TCP: its dynamics are those of that body appended there.
+
+        Parameters
+        ----------
+        mass : float
+            kg, ≥ 0 (0 removes the payload).
+        com : array_like, shape (3,)
+            Centre of mass in the TCP frame, m.
+        inertia : array_like, shape (3, 3) or (6,), optional
+            About the centre of mass, in TCP axes, kg·m² (symmetric positive semi-definite);
+            None: a point mass.
+
+        Returns
+        -------
+        Robot
+            Gravity, inverse and forward dynamics, the mass matrix and every torque check
+            carry the payload. It stays at the TCP: a later :meth:`with_tool` moves it with
+            the TCP (as a controller's tool mass and centre follow its tool frame).
+
+        Raises
+        ------
+        InvalidInput
+            A negative or non-finite mass, a ``com`` that is not three finite values, a
+            non-symmetric or non-positive inertia, or a robot without an inertial model.
+
+        Examples
+        --------
+        >>> from motionstack.robot import load_robot
+        >>> arm = load_robot("puma560")
+        >>> q = arm.home
+        >>> bool(abs(arm.with_payload(5.0).gravity(q)[1]) > abs(arm.gravity(q)[1]))
+        True
+        """
+        body = LinkInertia(mass=mass, com=com, inertia=np.zeros((3, 3)) if inertia is None else inertia)
+        return self._replace(payload=body if body.mass > 0.0 else None)
+
+    @property
+    def payload(self) -> LinkInertia | None:
+        """The payload held at the TCP (:meth:`with_payload`; in the TCP frame), or None."""
+        return self._payload
 
     def with_home(self, q: ArrayLike) -> Robot:
         """A copy whose :attr:`home` is ``q`` (shape (dof,), rad or m, within the limits).
