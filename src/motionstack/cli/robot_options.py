@@ -7,8 +7,9 @@ Options (the same on ``move``, ``fk``, ``ik``, ``robots``, ``teach``; see each c
     A built-in model: ``puma560``, ``ur5``, ``planar2r``, ``planar3r``, ``scara``, ``arm7``
     (``motionstack robots`` lists them with their limits).
 ``--urdf FILE``
-    A serial arm read from a URDF file instead of ``--robot``. Joints off the chain from
-    the base to the tip are ignored.
+    An arm read from a URDF file instead of ``--robot``: the chain from the base to the
+    tip, carrying every other body of the URDF (tool, fingers, side branches) with their
+    joints held at 0, clipped into their range.
 ``--tip LINK``
     With ``--urdf``: the flange link. Default: the obvious tool frame (``tool0``,
     ``*_link8``, ``ee_link`` … or the deepest leaf); the error lists the leaves otherwise.
