@@ -30,7 +30,15 @@ from .motion_outputs import (
     write_motion_report,
 )
 from .parsing import DEG, parse_floats
-from .robot_options import LimitsOpt, RobotOpt, TipOpt, UrdfOpt, joint_values, load_robot_options
+from .robot_options import (
+    LimitsOpt,
+    PayloadOpt,
+    RobotOpt,
+    TipOpt,
+    UrdfOpt,
+    joint_values,
+    load_robot_options,
+)
 
 if TYPE_CHECKING:
     import numpy as np
@@ -101,6 +109,7 @@ def move(
     urdf: UrdfOpt = None,
     tip: TipOpt = None,
     limits: LimitsOpt = None,
+    payload: PayloadOpt = None,
     via: Annotated[str | None, typer.Option("--via", help="via pose (arc with --circular, else an over-flown corner)")] = None,
     circular: Annotated[bool, typer.Option("--circular", help="move on the arc through --via")] = False,
     speed: Annotated[float | None, typer.Option("--speed", help="linear speed limit, m/s (mm/s with --mm); default $LIN_SPD of `run`, 0.5 m/s")] = None,
@@ -147,7 +156,7 @@ def move(
 
     outputs = motion_outputs(out=out, plot=plot, report=report, animate=animate, animate_frames=animate_frames,
                              inputs=[urdf, limits])  # every output is checked before any work
-    arm = load_robot_options(robot, urdf, tip, limits)
+    arm = load_robot_options(robot, urdf, tip, limits, payload=payload)
     q_start = joint_values("--start", joints, arm, deg=deg, mm=mm) if joints is not None else None
     if q_start is None and arm.closed_form is None:
         q_start = arm.home  # numeric IK needs a seed: the robot's home

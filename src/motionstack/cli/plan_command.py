@@ -50,10 +50,12 @@ from .motion_outputs import (
 )
 from .robot_options import (
     LimitsOpt,
+    PayloadOpt,
     RobotOpt,
     TipOpt,
     UrdfOpt,
     load_robot_options,
+    payload_values,
     warn_assumed_limits,
 )
 
@@ -107,18 +109,23 @@ def _arm_segments(scene: Scene, waypoints: np.ndarray) -> list[np.ndarray]:
     return out
 
 
-def _with_robot(scene: Scene, robot: str | None, urdf: Path | None, tip: str | None, limits: Path | None) -> Scene:
-    """The scene with the robot of the options (or only the limits of ``--limits``)."""
-    if robot is None and urdf is None and tip is None and limits is None:
+def _with_robot(scene: Scene, robot: str | None, urdf: Path | None, tip: str | None, limits: Path | None,
+                payload: str | None) -> Scene:
+    """The scene with the robot of the options (or only the limits and payload of ``--limits``, ``--payload``)."""
+    if robot is None and urdf is None and tip is None and limits is None and payload is None:
         return scene
     if not scene.is_arm:
-        raise InvalidInput(f"scene {scene.name!r} is a C-space scene (no robot): `--robot`, `--urdf`, `--tip` and "
-                           "`--limits` apply to arm scenes")
+        raise InvalidInput(f"scene {scene.name!r} is a C-space scene (no robot): `--robot`, `--urdf`, `--tip`, "
+                           "`--limits` and `--payload` apply to arm scenes")
     if robot is None and urdf is None and tip is None:
         from ..io import load_limits
 
-        return dataclasses.replace(scene, robot=scene.robot.with_limits(load_limits(limits, scene.dof)))
-    arm = load_robot_options(robot, urdf, tip, limits)
+        arm = scene.robot if limits is None else scene.robot.with_limits(load_limits(limits, scene.dof))
+        if payload is not None:
+            mass, com = payload_values(payload)
+            arm = arm.with_payload(mass, com=com)
+        return dataclasses.replace(scene, robot=arm)
+    arm = load_robot_options(robot, urdf, tip, limits, payload=payload)
     if arm.dof != scene.dof:
         raise InvalidInput(f"{arm.name} has {arm.dof} joints, scene {scene.name!r} plans for {scene.dof} "
                            f"({scene.robot.name}) — give a robot with {scene.dof} joints")
@@ -173,6 +180,7 @@ def plan_command(
     urdf: UrdfOpt = None,
     tip: TipOpt = None,
     limits: LimitsOpt = None,
+    payload: PayloadOpt = None,
     deg: Annotated[bool, typer.Option("--deg", help="--out: revolute joints in degrees")] = False,
     mm: Annotated[bool, typer.Option("--mm", help="--out: prismatic joints in mm")] = False,
     as_json: Annotated[bool, typer.Option("--json", help="print one JSON object (strict JSON, units stated)")] = False,
@@ -197,7 +205,7 @@ def plan_command(
         raise InvalidInput(f"`--seed` must be ≥ 0, got {seed}")
     outputs = motion_outputs(out=out, plot=plot, report=report, animate=animate, animate_frames=animate_frames,
                              more={"--waypoints-out": waypoints_out}, inputs=[scene_file, urdf, limits])
-    scene = _with_robot(load_scene(scene_file), robot, urdf, tip, limits)
+    scene = _with_robot(load_scene(scene_file), robot, urdf, tip, limits, payload)
     if scene.is_arm and scene.robot.assumed_limits:
         warn_assumed_limits(scene.robot)
     timed = [o for o, p in (("--out", out), ("--report", report), ("--animate", animate)) if p is not None]
@@ -208,14 +216,14 @@ def plan_command(
     wanted = [o for o, p in (("--waypoints-out", waypoints_out), *zip(timed, timed, strict=True)) if p is not None]
     if wanted and res.path is None:
         raise InvalidInput(f"`{wanted[0]}`: no path to write ({res.status.name}: {res.reason})")
-    payload = res.to_dict()
+    doc = res.to_dict()
     traj = smp = None
     if scene.is_arm and res.path is not None:
         from ..plan import time_path
 
         traj = time_path(res.path, robot=scene.robot)
-        payload["duration"] = traj.duration
-        payload["knot_times"] = traj.knot_times
+        doc["duration"] = traj.duration
+        doc["knot_times"] = traj.knot_times
         if timed:
             smp = sample_every(traj, what="the timed path")
     arm = scene.robot
@@ -247,10 +255,10 @@ def plan_command(
             write_animation(outputs.path("--animate"), smp, arm, title=title, max_frames=animate_frames,
                             obstacles=_obstacles(scene))
     if out is not None:
-        payload["samples_written"] = len(smp)
-    payload["units"] = _timing_units(scene, deg, mm)
+        doc["samples_written"] = len(smp)
+    doc["units"] = _timing_units(scene, deg, mm)
     if as_json:
-        typer.echo(dumps(payload))
+        typer.echo(dumps(doc))
     else:
         typer.echo(f"{res.status.name}  planner {res.planner}  {res.reason}")
         if res.path is not None:

@@ -14,7 +14,15 @@ import typer
 
 from ..errors import InvalidInput
 from .app import commands as new_commands
-from .robot_options import LimitsOpt, RobotOpt, TipOpt, UrdfOpt, joint_values, load_robot_options
+from .robot_options import (
+    LimitsOpt,
+    PayloadOpt,
+    RobotOpt,
+    TipOpt,
+    UrdfOpt,
+    joint_values,
+    load_robot_options,
+)
 
 if TYPE_CHECKING:
     import numpy as np
@@ -44,6 +52,7 @@ def teach(
     urdf: UrdfOpt = None,
     tip: TipOpt = None,
     limits: LimitsOpt = None,
+    payload: PayloadOpt = None,
     deg: Annotated[bool, typer.Option("--deg", help="Revolute joint values in degrees.")] = False,
     mm: Annotated[bool, typer.Option("--mm", help="Prismatic joint values in millimetres.")] = False,
     joints: Annotated[bool, typer.Option("--joints", help="Record the joint values (a JOINTPOS) instead of the pose.")] = False,
@@ -57,7 +66,7 @@ def teach(
     from ..program import JointTarget, PoseTarget
     from ..robot import violations_summary
 
-    r = load_robot_options(robot, urdf, tip, limits)
+    r = load_robot_options(robot, urdf, tip, limits, payload=payload)
     qv = joint_values("--q", q, r, deg=deg, mm=mm)
     if not r.within_limits(qv):
         raise InvalidInput(

@@ -23,6 +23,7 @@ from .app import commands as new_commands
 from .parsing import DEG, parse_floats
 from .robot_options import (
     LimitsOpt,
+    PayloadOpt,
     RobotOpt,
     TipOpt,
     UrdfOpt,
@@ -61,10 +62,11 @@ def _position(option: str, text: str, mm: bool, deg: bool) -> np.ndarray:
     return np.concatenate([x[:3] * (1e-3 if mm else 1.0), x[3:] * (DEG if deg else 1.0)])
 
 
-def _robot(robot: str | None, urdf, tip, limits, base: str | None, tool: str | None, mm: bool, deg: bool) -> Robot:
+def _robot(robot: str | None, urdf, tip, limits, payload: str | None, base: str | None, tool: str | None, mm: bool,
+           deg: bool) -> Robot:
     from ..spatial import position_to_pose
 
-    r = load_robot_options(robot, urdf, tip, limits)
+    r = load_robot_options(robot, urdf, tip, limits, payload=payload)
     if base is not None:
         r = r.with_base(position_to_pose(_position("--base", base, mm, deg)))
     if tool is not None:
@@ -118,6 +120,7 @@ def _model_row(r: Robot) -> dict[str, Any]:
         "assumed_limits": list(r.assumed_limits),
         "home": values(r.home, 6),
         "torque": values(lim.torque, 1),
+        "payload": None if r.payload is None else {"mass": r.payload.mass, "com": r.payload.com.tolist()},
         "description": r.description,
         "units": {"reach_m": "m", "position_min": _si_units(r), "position_max": _si_units(r), "home": _si_units(r),
                   "velocity": _si_units(r, "/s"), "acceleration": _si_units(r, "/s^2"), "jerk": _si_units(r, "/s^3"),
@@ -131,6 +134,7 @@ def robots(
     urdf: UrdfOpt = None,
     tip: TipOpt = None,
     limits: LimitsOpt = None,
+    payload: PayloadOpt = None,
     as_json: _JsonOpt = False,
 ) -> None:
     """List the robot models: joints, reach, limits (assumed ones marked), solvers.
@@ -147,15 +151,16 @@ def robots(
     from ..robot import ROBOT_NAMES
 
     if robot is None and urdf is None:
-        if tip is not None or limits is not None:
-            raise InvalidInput("`--tip` and `--limits` need the robot they apply to: `--robot NAME` or `--urdf FILE`")
+        if tip is not None or limits is not None or payload is not None:
+            raise InvalidInput("`--tip`, `--limits` and `--payload` need the robot they apply to: `--robot NAME` or "
+                               "`--urdf FILE`")
         with warnings.catch_warnings():     # assumed limits are listed, marked "(assumed)"
             warnings.simplefilter("ignore", LimitWarning)
             models = [load_robot_options(name) for name in ROBOT_NAMES]
     else:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", LimitWarning)
-            models = [load_robot_options(robot, urdf, tip, limits)]
+            models = [load_robot_options(robot, urdf, tip, limits, payload=payload)]
     rows = [_model_row(r) for r in models]
     if as_json:
         typer.echo(_dumps(rows))
@@ -189,6 +194,7 @@ def fk(
     urdf: UrdfOpt = None,
     tip: TipOpt = None,
     limits: LimitsOpt = None,
+    payload: PayloadOpt = None,
     deg: _DegOpt = False,
     mm: _MmOpt = False,
     base: _BaseOpt = None,
@@ -200,7 +206,7 @@ def fk(
     The robot: --robot NAME or --urdf FILE [--tip LINK], optionally --limits FILE (see
     `motionstack robots --help`).
     """
-    r = _robot(robot, urdf, tip, limits, base, tool, mm, deg)
+    r = _robot(robot, urdf, tip, limits, payload, base, tool, mm, deg)
     qv = joint_values("--q", q, r, deg=deg, mm=mm)
     T = r.fk(qv)
     inside = bool(r.within_limits(qv))
@@ -230,6 +236,7 @@ def ik(
     urdf: UrdfOpt = None,
     tip: TipOpt = None,
     limits: LimitsOpt = None,
+    payload: PayloadOpt = None,
     deg: _DegOpt = False,
     mm: _MmOpt = False,
     config: Annotated[str | None, typer.Option("--config", help="Configuration flags, e.g. 'S E W' or 'left,down'.")] = None,
@@ -245,7 +252,7 @@ def ik(
     """
     from ..spatial import position_to_pose
 
-    r = _robot(robot, urdf, tip, limits, base, tool, mm, deg)
+    r = _robot(robot, urdf, tip, limits, payload, base, tool, mm, deg)
     T = position_to_pose(_position("--pose", pose, mm, deg))
     rows = []
     units: list[str] = show_joints(r.home, r, deg=deg, mm=mm)[1]

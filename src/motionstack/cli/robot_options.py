@@ -13,6 +13,10 @@ Options (the same on ``move``, ``fk``, ``ik``, ``robots``, ``teach``; see each c
 ``--tip LINK``
     With ``--urdf``: the flange link. Default: the obvious tool frame (``tool0``,
     ``*_link8``, ``ee_link`` … or the deepest leaf); the error lists the leaves otherwise.
+``--payload MASS[,CX,CY,CZ]``
+    A payload held at the TCP: its mass, kg, and its centre of mass in the TCP frame, m
+    (default the TCP itself; a point mass). Every torque check and the controller
+    simulation carry it (:meth:`Robot.with_payload`).
 ``--limits FILE``
     A YAML limits file that replaces the model's limits field by field
     (:func:`motionstack.io.load_limits` → :meth:`Robot.with_limits`)::
@@ -34,6 +38,7 @@ with ``--mm``.
 
 from __future__ import annotations
 
+import math
 import warnings
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated
@@ -53,7 +58,7 @@ if TYPE_CHECKING:
 # start-up cost (a command's --help does not wait for them).
 
 __all__ = ["HELP", "LimitsOpt", "RobotOpt", "TipOpt", "UrdfOpt", "joint_values", "load_robot_options",
-           "show_joints", "warn_assumed_limits"]
+           "payload_values", "show_joints", "warn_assumed_limits"]
 
 HELP = "see `motionstack robots --help` and motionstack.cli.robot_options"
 _NAMES = ", ".join(ROBOT_NAMES)
@@ -64,14 +69,35 @@ UrdfOpt = Annotated[Path | None, typer.Option(
     "--urdf", help="A URDF arm instead of --robot.", show_default=False)]
 TipOpt = Annotated[str | None, typer.Option(
     "--tip", help="With --urdf: the flange link (default: the obvious tool frame).", show_default=False)]
+PayloadOpt = Annotated[str | None, typer.Option(
+    "--payload", help="A payload at the TCP: MASS[,CX,CY,CZ] — kg, and its centre of mass in the TCP frame, m.",
+    show_default=False)]
 LimitsOpt = Annotated[Path | None, typer.Option(
     "--limits", help="YAML limits {velocity: […], acceleration: […], jerk: […], torque: […]}, SI, one per "
                      "joint, any field optional; replaces the model's values field by field.", show_default=False)]
 
 
+def payload_values(text: str) -> tuple[float, tuple[float, float, float]]:
+    """``--payload MASS[,CX,CY,CZ]`` as (kg, centre of mass in the TCP frame in m)."""
+    parts = [p.strip() for p in text.split(",")]
+    try:
+        values = [float(p) for p in parts]
+    except ValueError:
+        raise InvalidInput(f"`--payload` must be MASS or MASS,CX,CY,CZ (kg, m), got {text!r}") from None
+    if len(values) not in (1, 4):
+        raise InvalidInput(f"`--payload` takes 1 value (kg) or 4 (kg, then the centre x,y,z in the TCP frame, m), "
+                           f"got {len(values)}")
+    if not all(math.isfinite(v) for v in values) or values[0] < 0:
+        raise InvalidInput(f"`--payload` needs a finite mass ≥ 0 kg and a finite centre, got {text!r}")
+    com = (values[1], values[2], values[3]) if len(values) == 4 else (0.0, 0.0, 0.0)
+    return values[0], com
+
+
 def load_robot_options(robot: str | None, urdf: Path | None = None, tip: str | None = None,
-                       limits: Path | None = None, *, default: str | None = None) -> Robot:
-    """The robot the options name: ``--robot NAME`` or ``--urdf FILE [--tip LINK]``, then ``--limits FILE``.
+                       limits: Path | None = None, *, payload: str | None = None,
+                       default: str | None = None) -> Robot:
+    """The robot the options name: ``--robot NAME`` or ``--urdf FILE [--tip LINK]``, then ``--limits FILE``
+    and ``--payload MASS[,CX,CY,CZ]``.
 
     Parameters
     ----------
@@ -83,6 +109,8 @@ def load_robot_options(robot: str | None, urdf: Path | None = None, tip: str | N
         ``--tip``: the flange link of the URDF.
     limits : path or None
         ``--limits``: a limits file (:func:`motionstack.io.load_limits`).
+    payload : str or None
+        ``--payload``: ``MASS[,CX,CY,CZ]`` (:func:`payload_values`).
     default : str, optional
         The model when neither ``robot`` nor ``urdf`` is given (None: one is required).
 
@@ -123,6 +151,9 @@ def load_robot_options(robot: str | None, urdf: Path | None = None, tip: str | N
         arm = Robot.from_urdf(urdf, tip=tip) if urdf is not None else load_robot(robot if robot is not None else default)
     if limits is not None:
         arm = arm.with_limits(load_limits(limits, arm.dof))
+    if payload is not None:
+        mass, com = payload_values(payload)
+        arm = arm.with_payload(mass, com=com)
     for w in caught:  # the model's own (long) assumed-limits warning is replaced by the line below
         if not issubclass(w.category, AssumedLimitsWarning):
             warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)

@@ -27,7 +27,15 @@ from ..errors import InvalidInput
 from ..execute import ControlLaw, DynamicsMode, FlyMode  # the lazy facade: these load .modes only
 from ..program import LANGUAGES  # the lazy facade: the registry alone, no grammar
 from .app import commands as new_commands
-from .robot_options import LimitsOpt, RobotOpt, TipOpt, UrdfOpt, joint_values, load_robot_options
+from .robot_options import (
+    LimitsOpt,
+    PayloadOpt,
+    RobotOpt,
+    TipOpt,
+    UrdfOpt,
+    joint_values,
+    load_robot_options,
+)
 
 if TYPE_CHECKING:
     import numpy as np
@@ -135,6 +143,7 @@ def run(
     urdf: UrdfOpt = None,
     tip: TipOpt = None,
     limits: LimitsOpt = None,
+    payload: PayloadOpt = None,
     positions: Annotated[Path | None, typer.Option("--positions", help="positions file (default PROGRAM_positions.yaml beside it)")] = None,
     io: Annotated[Path | None, typer.Option("--io", help="simulated I/O file (inputs not listed read OFF)")] = None,
     scene: Annotated[Path | None, typer.Option("--scene", help="scene file (YAML, as for `motionstack plan`): check every 1 ms sample for collision with its obstacles; the scene's robot must be the run's robot, or the scene names none")] = None,
@@ -188,7 +197,7 @@ def run(
     total = max_samples if max_samples is not None or out is not None else DEFAULT_MAX_SAMPLES
     settings = ExecutionSettings(simulate=not no_sim, gains=gains, max_samples=budget, max_total_samples=total,
                                  dynamics=dynamics, fly_mode=fly)  # type: ignore[arg-type]
-    arm = load_robot_options(robot, urdf, tip, limits, default="puma560")
+    arm = load_robot_options(robot, urdf, tip, limits, payload=payload, default="puma560")
     q_start = parse_start(start, arm, deg=deg, mm=mm)
     run_scene = None
     if scene is not None:
