@@ -50,7 +50,7 @@ CHECKED = [  # (body, decls, fragment located, message fragments) — found befo
     ("  $DOUT := ON", DECLS, "$DOUT", ["needs an index"]),
     ("  $DIN[1] := ON", DECLS, "$DIN", ["digital input and cannot be assigned"]),
     ("  $PROG_SPD_OVR := 50", DECLS, "$PROG_SPD_OVR", ["WITH $PROG_SPD_OVR"]),
-    ("  $SPEED := 50", DECLS, "$SPEED", ["cannot assign `$SPEED`", "$BASE, $TOOL, $DOUT[n]"]),
+    ("  $SPEED := 50", DECLS, "$SPEED", ["cannot assign `$SPEED`", "$BASE, $TOOL, $TOOL_MASS, $TOOL_CNTR, $DOUT[n]"]),
     ("  IF $TIMER THEN\n  ENDIF", DECLS, "$TIMER", ["cannot be read", "$DIN[n], $DOUT[n]"]),
     ("  MOVE CIRCULAR TO table", DECLS, "MOVE", ["CIRCULAR without VIA", "MOVE CIRCULAR TO destination VIA point"]),
     ("  MOVE CIRCULAR NEAR table BY 10", DECLS, "MOVE", ["CIRCULAR without VIA"]),

@@ -206,7 +206,21 @@ class _Executor:
         elif isinstance(instr, ins.SetFrame):
             self.robot = self.robot.with_base(instr.T) if instr.frame == "base" else self.robot.with_tool(instr.T)
             self._event("io", self.t, src, frame=instr.frame)
+        elif isinstance(instr, ins.SetPayload):
+            self._set_payload(instr, src)
         self.t_interp = self.t
+
+    def _set_payload(self, instr: ins.SetPayload, src: ins.SourceRef | None) -> None:
+        """``$TOOL_MASS``/``$TOOL_CNTR``: the load the tool carries from the next motion on."""
+        held = self.robot.payload
+        mass = instr.mass if instr.mass is not None else (0.0 if held is None else held.mass)
+        com = instr.com if instr.com is not None else (np.zeros(3) if held is None else held.com)
+        try:
+            self.robot = self.robot.with_payload(mass, com=com)
+        except MotionError as exc:
+            raise at_source(exc, src)  # noqa: B904 - located() makes `exc` the cause
+        self._event("io", self.t, src, payload_kg=round(float(mass), 6),
+                    payload_com_m=[round(float(c), 6) for c in com])
 
     def _begin_motion(self, src: ins.SourceRef | None) -> None:
         self.moves += 1

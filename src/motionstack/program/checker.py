@@ -29,7 +29,7 @@ WITH_VARIABLES = ("$PROG_SPD_OVR", "$PROG_ACC_OVR", "$PROG_DEC_OVR", "$LIN_SPD")
 NUMERIC_TYPES = ("INTEGER", "REAL")
 #: PDL2 types a motion can go to.
 TARGET_TYPES = ("POSITION", "JOINTPOS")
-_ASSIGNABLE_SYSVARS = "$BASE, $TOOL, $DOUT[n]"
+_ASSIGNABLE_SYSVARS = "$BASE, $TOOL, $TOOL_MASS, $TOOL_CNTR, $DOUT[n]"
 _COMPARISONS = ("=", "<>", "<", "<=", ">", ">=")
 
 
@@ -293,7 +293,7 @@ class PDL2Checker(Diagnostics):
         raise self.error("WAIT FOR supports `WAIT FOR $DIN[n] = ON` (or OFF) only", expression_start(c))
 
     def assign(self, s: ast.Assign) -> None:
-        """Check an assignment to a variable, ``$BASE``/``$TOOL`` or ``$DOUT[n]``."""
+        """Check an assignment to a variable, ``$BASE``/``$TOOL``, ``$TOOL_MASS``/``$TOOL_CNTR`` or ``$DOUT[n]``."""
         t = s.target
         vt = self.type_of(s.value)
         if isinstance(t, ast.Name):
@@ -310,6 +310,16 @@ class PDL2Checker(Diagnostics):
                 raise self.error(
                     f"type mismatch: `{t.name}` is a frame and needs a POSITION, got {self.describe(s.value, vt)}",
                     expression_start(s.value))
+            return
+        if t.name in ("$TOOL_MASS", "$TOOL_CNTR"):
+            if t.index is not None:
+                raise self.error(f"`{t.name}` takes no index", t.loc)
+            if t.name == "$TOOL_MASS":
+                self.expect(s.value, NUMERIC_TYPES, "the tool mass $TOOL_MASS (kg)")
+            elif vt not in ("POSITION", "VECTOR"):
+                raise self.error(
+                    "type mismatch: `$TOOL_CNTR` is the tool's centre of mass in the tool frame and needs a "
+                    f"POSITION or VECTOR (mm), got {self.describe(s.value, vt)}", expression_start(s.value))
             return
         if t.name == "$DOUT":
             if t.index is None:

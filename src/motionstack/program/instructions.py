@@ -37,6 +37,7 @@ __all__ = [
     "WaitFor",
     "SetOutput",
     "SetFrame",
+    "SetPayload",
     "CycleStart",
     "Instruction",
     "MoveKind",
@@ -233,6 +234,19 @@ class SetFrame:
     source: SourceRef
 
 
+@dataclass(frozen=True, slots=True, eq=False)
+class SetPayload:
+    """``$TOOL_MASS := …`` (kg) or ``$TOOL_CNTR := …`` (centre of mass in the TCP frame, m).
+
+    The load the tool carries from the next motion on; the field not assigned (``None``)
+    keeps its value.
+    """
+
+    mass: float | None
+    com: FloatArray | None
+    source: SourceRef
+
+
 @dataclass(frozen=True, slots=True)
 class CycleStart:
     """Start of cycle ``index`` (0-based) of a ``BEGIN CYCLE`` body (or of the program)."""
@@ -241,6 +255,6 @@ class CycleStart:
     source: SourceRef = field(default_factory=lambda: SourceRef(1))
 
 
-Instruction = Move | Hand | Delay | WaitFor | SetOutput | SetFrame | CycleStart
+Instruction = Move | Hand | Delay | WaitFor | SetOutput | SetFrame | SetPayload | CycleStart
 
 

@@ -35,6 +35,7 @@ from .instructions import (
     RotateTarget,
     SetFrame,
     SetOutput,
+    SetPayload,
     SourceRef,
     WaitFor,
 )
@@ -251,7 +252,8 @@ class PDL2Runner(Diagnostics):
         return WaitFor(n, want, src, timeout=self.wait_timeout)
 
     def assign(self, s: ast.Assign, src: SourceRef) -> Iterator[Instruction]:
-        """Store a variable, or yield a SetOutput/SetFrame for ``$DOUT``/``$BASE``/``$TOOL``."""
+        """Store a variable, or yield a SetOutput/SetFrame/SetPayload for ``$DOUT``, ``$BASE``/``$TOOL``
+        and ``$TOOL_MASS``/``$TOOL_CNTR``."""
         t = s.target
         if isinstance(t, ast.Name):
             key = t.name.lower()
@@ -262,6 +264,11 @@ class PDL2Runner(Diagnostics):
             n = self.index(t.index, "the index of $DOUT")
             self.outputs[n] = bool(value)
             yield SetOutput(n, bool(value), src)
+        elif t.name == "$TOOL_MASS":
+            yield SetPayload(self.number(s.value, "the tool mass $TOOL_MASS (kg)", nonneg=True), None, src)
+        elif t.name == "$TOOL_CNTR":
+            com = value.T[:3, 3].copy() if isinstance(value, PoseTarget) else np.asarray(value, dtype=float)
+            yield SetPayload(None, com, src)
         else:
             yield SetFrame("base" if t.name == "$BASE" else "tool", value.T, src)
 
