@@ -62,3 +62,17 @@ def test_a_tool_mass_on_a_robot_without_dynamics_is_refused_where_it_is_set():
     with pytest.raises(InvalidInput, match="no inertial model") as info:
         run_program(scara, text, positions={"a": JointTarget(q)}, settings=SETTINGS, start="first")
     assert isinstance(info.value, ProgramError) and info.value.location.line == 6
+
+
+def test_a_robot_without_dynamics_says_so_in_the_result():
+    """SCARA has no inertial model: no torque check, no controller simulation — and one warning saying it."""
+    scara = load_robot("scara")
+    q0 = scara.home
+    q1 = q0 + np.array([0.3, -0.2, 0.01, 0.4])
+    text = "PROGRAM t\nVAR\n  a, b : JOINTPOS\nBEGIN\n  MOVE TO a\n  MOVE TO b\nEND t\n"
+    res = run_program(scara, text, positions={"a": JointTarget(q0), "b": JointTarget(q1)}, start="first")
+    said = [w for w in res.warnings if "no inertial model" in w]
+    assert len(said) == 1 and "not simulated" in said[0]
+    assert res.controller is None and "torque" not in res.report.peak_fractions()
+    puma = run("")
+    assert not any("inertial model" in w for w in puma.warnings)

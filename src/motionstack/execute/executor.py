@@ -515,6 +515,13 @@ def execute_instructions(
     tau = report.peak_fractions().get("torque")
     if stream.dynamics == "off" and tau is not None and tau.size and float(np.max(tau)) > 1.0 + 1e-9:
         ex.warnings.append(f"torques were not checked (dynamics 'off'): they reach {float(np.max(tau)):.3g}× a limit")
+    if not robot.has_dynamics:   # said once, never a silent null
+        ex.warnings.append(f"{robot.name} has no inertial model: torques were not checked and the axis controllers "
+                           "were not simulated (no tracking error) — give the links' inertias (a URDF with "
+                           "<inertial>) to verify them")
+    elif robot.limits.torque is None and stream.dynamics != "off":
+        ex.warnings.append(f"{robot.name} has no torque limits: torques were computed, not checked — give them "
+                           "with `--limits FILE` (torque: […]) or `with_limits`")
     return RunResult(trajectory=Timeline(ex.q_init, ex.segments, stream.end_time), samples=samples, torque=torque,
                      controller=controller, events=tuple(sorted(ex.events, key=lambda e: e.t)),
                      cycle_times=cycle_times, report=report, tracking_error=stream.tracking_error(),
