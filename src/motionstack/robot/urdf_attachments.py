@@ -164,9 +164,6 @@ def attached_bodies(
             leader = j["mimic"].get("joint")
             if leader not in joints:
                 raise InvalidInput(f"URDF {where} <joint name={name!r}> <mimic>: unknown joint {short_repr(leader)}")
-            if leader in chain_joints:
-                raise InvalidInput(f"URDF {where} <joint name={name!r}>: it mimics {leader!r}, a joint of the "
-                                   "arm's chain, so it does not ride rigidly on the arm; choose another `tip`")
             if leader in seen:
                 raise InvalidInput(f"URDF {where}: the <mimic> joints {', '.join((*seen, name))} form a loop")
             mult = float(j["mimic"].get("multiplier", 1.0))
@@ -202,6 +199,6 @@ def attached_bodies(
             found.append((k, child, T))
             queue.append(child)
     for name in locked:
-        if name not in values:  # a locked joint on no branch reached from the chain cannot exist in a tree
+        if name not in values:  # a locked joint below a free (floating) body: still checked against its range
             value_of(name)
     return found, values
