@@ -2,13 +2,10 @@
 
 from __future__ import annotations
 
-import importlib.metadata
-from pathlib import Path
-
 import numpy as np
 import pinocchio as pin
 import pytest
-from robot_samples import random_q
+from robot_samples import erd_urdf, random_q
 
 from motionstack import InvalidInput
 from motionstack.robot import Robot, load_robot
@@ -130,16 +127,6 @@ def test_load_arm7_by_name():
 
 # --- real URDFs (example-robot-data) and the default tip --------------------------------
 
-def erd_urdf(relative: str):
-    """Path of a URDF of the example-robot-data package (a test dependency)."""
-    try:
-        dist = importlib.metadata.distribution("example-robot-data")
-    except importlib.metadata.PackageNotFoundError:
-        pytest.skip("example-robot-data is not installed")
-    for f in dist.files or ():
-        if str(f).endswith(relative):
-            return Path(dist.locate_file(f))
-    pytest.skip(f"example-robot-data has no {relative}")
 
 
 def _pin_q(model, names, q):

@@ -8,13 +8,13 @@ and at rest, whose torques on the chain joints are the chain's whole-robot torqu
 
 from __future__ import annotations
 
-import importlib.metadata
 import warnings
 from pathlib import Path
 
 import numpy as np
 import pinocchio as pin
 import pytest
+from robot_samples import erd_urdf
 
 from motionstack.errors import InvalidInput
 from motionstack.robot import Robot
@@ -22,17 +22,6 @@ from motionstack.robot.urdf import read_urdf
 
 TOL = 1e-9  # N·m
 GRAVITY = 9.80665
-
-
-def erd_urdf(relative: str) -> Path:
-    try:
-        dist = importlib.metadata.distribution("example-robot-data")
-    except importlib.metadata.PackageNotFoundError:
-        pytest.skip("example-robot-data is not installed")
-    for f in dist.files or ():
-        if str(f).endswith(relative):
-            return Path(dist.locate_file(f))
-    pytest.skip(f"{relative} is not in example-robot-data")
 
 
 def _load(path: Path, tip: str, locked: dict | None = None) -> Robot:
