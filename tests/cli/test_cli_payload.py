@@ -44,3 +44,55 @@ def test_robots_lists_the_payload(capsys):
 ])
 def test_bad_payloads_are_one_line_errors(capsys, args, words):
     assert words in fails_before_work(capsys, *args)
+
+
+def _z1():
+    import importlib.metadata
+
+    try:
+        dist = importlib.metadata.distribution("example-robot-data")
+    except importlib.metadata.PackageNotFoundError:
+        pytest.skip("example-robot-data is not installed")
+    return next(Path(dist.locate_file(f)) for f in dist.files if str(f).endswith("z1_description/urdf/z1.urdf"))
+
+
+def test_lock_holds_a_urdf_joint_off_the_chain(capsys):
+    """`--lock jointGripper=-1.2` opens the Z1's gripper: the robot the options load is the library's."""
+    import warnings
+
+    from motionstack.cli.robot_options import load_robot_options
+    from motionstack.robot import Robot
+
+    z1 = _z1()
+    code, out, err = run(capsys, "robots", "--urdf", z1, "--tip", "link06", "--lock", "jointGripper=-1.2", "--json")
+    assert code == 0, err
+    (row,) = strict(out)
+    assert row["dof"] == 6
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        loaded = load_robot_options(None, z1, "link06", lock="jointGripper=-1.2")
+        opened = Robot.from_urdf(z1, tip="link06", locked={"jointGripper": -1.2})
+        closed = Robot.from_urdf(z1, tip="link06")
+    q = [0.0, 1.0, -1.0, 0.3, 0.5, 0.7]
+    assert loaded.gravity(q).tolist() == opened.gravity(q).tolist()
+    assert abs(opened.gravity(q)[1] - closed.gravity(q)[1]) > 0.01     # the open jaw shifts joint 2 by 13 mN·m
+
+
+@pytest.mark.parametrize(("args", "words"), [
+    (["robots", "--robot", "ur5", "--lock", "a=1"], "give it with `--urdf FILE`"),
+    (["ptp", "--q0", "0", "--q1", "1", "--vmax", "1", "--amax", "1", "--lock", "a=1"], "give it with `--urdf FILE`"),
+    (["robots", "--lock", "a=1"], "need the robot"),
+])
+def test_lock_needs_a_urdf(capsys, args, words):
+    assert words in fails_before_work(capsys, *args)
+
+
+@pytest.mark.parametrize(("lock", "words"), [
+    ("jointGripper", "NAME=VALUE"),
+    ("jointGripper=open", "NAME=VALUE"),
+    ("nope=0.1", "is not a joint"),
+    ("jointGripper=5", "outside the joint's range"),
+    ("joint1=0.1", "joint of the arm's chain"),
+])
+def test_bad_locks_are_one_line_errors(capsys, lock, words):
+    assert words in fails_before_work(capsys, "robots", "--urdf", _z1(), "--tip", "link06", "--lock", lock)

@@ -32,6 +32,7 @@ from .motion_outputs import (
 from .parsing import DEG, parse_floats
 from .robot_options import (
     LimitsOpt,
+    LockOpt,
     PayloadOpt,
     RobotOpt,
     TipOpt,
@@ -110,6 +111,7 @@ def move(
     tip: TipOpt = None,
     limits: LimitsOpt = None,
     payload: PayloadOpt = None,
+    lock: LockOpt = None,
     via: Annotated[str | None, typer.Option("--via", help="via pose (arc with --circular, else an over-flown corner)")] = None,
     circular: Annotated[bool, typer.Option("--circular", help="move on the arc through --via")] = False,
     speed: Annotated[float | None, typer.Option("--speed", help="linear speed limit, m/s (mm/s with --mm); default $LIN_SPD of `run`, 0.5 m/s")] = None,
@@ -156,7 +158,7 @@ def move(
 
     outputs = motion_outputs(out=out, plot=plot, report=report, animate=animate, animate_frames=animate_frames,
                              inputs=[urdf, limits])  # every output is checked before any work
-    arm = load_robot_options(robot, urdf, tip, limits, payload=payload)
+    arm = load_robot_options(robot, urdf, tip, limits, payload=payload, lock=lock)
     q_start = joint_values("--start", joints, arm, deg=deg, mm=mm) if joints is not None else None
     if q_start is None and arm.closed_form is None:
         q_start = arm.home  # numeric IK needs a seed: the robot's home

@@ -19,7 +19,15 @@ from rich.table import Table
 from ..errors import InvalidInput
 from .app import commands as new_commands
 from .motion_outputs import PlotOpt, dumps, motion_outputs
-from .robot_options import LimitsOpt, PayloadOpt, RobotOpt, TipOpt, UrdfOpt, load_robot_options
+from .robot_options import (
+    LimitsOpt,
+    LockOpt,
+    PayloadOpt,
+    RobotOpt,
+    TipOpt,
+    UrdfOpt,
+    load_robot_options,
+)
 
 # numpy and the motion modules are imported inside the functions that use them: start-up cost
 # (`motionstack CMD --help` does not wait for them).
@@ -160,6 +168,7 @@ def pose_command(
     tip: TipOpt = None,
     limits: LimitsOpt = None,
     payload: PayloadOpt = None,
+    lock: LockOpt = None,
     order: Annotated[int, typer.Option("--order", help="polynomial order k, or spline control points")] = 6,
     curve: Annotated[str, typer.Option("--curve", help="polynomial | spline")] = "polynomial",
     objective: Annotated[str, typer.Option("--objective", help="surface | position | length | area | jerk")] = "surface",
@@ -177,7 +186,7 @@ def pose_command(
     from ..spatial import position_to_pose
 
     outputs = motion_outputs(plot=plot, inputs=[knots, urdf, limits])
-    arm = load_robot_options(robot, urdf, tip, limits, payload=payload)
+    arm = load_robot_options(robot, urdf, tip, limits, payload=payload, lock=lock)
     spec = _read_knots(knots)
     poses = position_to_pose(spec["rows"])
     with _progress("starts", as_json) as update:

@@ -50,6 +50,7 @@ from .motion_outputs import (
 )
 from .robot_options import (
     LimitsOpt,
+    LockOpt,
     PayloadOpt,
     RobotOpt,
     TipOpt,
@@ -110,9 +111,9 @@ def _arm_segments(scene: Scene, waypoints: np.ndarray) -> list[np.ndarray]:
 
 
 def _with_robot(scene: Scene, robot: str | None, urdf: Path | None, tip: str | None, limits: Path | None,
-                payload: str | None) -> Scene:
+                payload: str | None, lock: str | None) -> Scene:
     """The scene with the robot of the options (or only the limits and payload of ``--limits``, ``--payload``)."""
-    if robot is None and urdf is None and tip is None and limits is None and payload is None:
+    if robot is None and urdf is None and tip is None and limits is None and payload is None and lock is None:
         return scene
     if not scene.is_arm:
         raise InvalidInput(f"scene {scene.name!r} is a C-space scene (no robot): `--robot`, `--urdf`, `--tip`, "
@@ -120,12 +121,14 @@ def _with_robot(scene: Scene, robot: str | None, urdf: Path | None, tip: str | N
     if robot is None and urdf is None and tip is None:
         from ..io import load_limits
 
+        if lock is not None:
+            raise InvalidInput("`--lock` holds joints of a URDF off the arm's chain: give it with `--urdf FILE`")
         arm = scene.robot if limits is None else scene.robot.with_limits(load_limits(limits, scene.dof))
         if payload is not None:
             mass, com = payload_values(payload)
             arm = arm.with_payload(mass, com=com)
         return dataclasses.replace(scene, robot=arm)
-    arm = load_robot_options(robot, urdf, tip, limits, payload=payload)
+    arm = load_robot_options(robot, urdf, tip, limits, payload=payload, lock=lock)
     if arm.dof != scene.dof:
         raise InvalidInput(f"{arm.name} has {arm.dof} joints, scene {scene.name!r} plans for {scene.dof} "
                            f"({scene.robot.name}) — give a robot with {scene.dof} joints")
@@ -181,6 +184,7 @@ def plan_command(
     tip: TipOpt = None,
     limits: LimitsOpt = None,
     payload: PayloadOpt = None,
+    lock: LockOpt = None,
     deg: Annotated[bool, typer.Option("--deg", help="--out: revolute joints in degrees")] = False,
     mm: Annotated[bool, typer.Option("--mm", help="--out: prismatic joints in mm")] = False,
     as_json: Annotated[bool, typer.Option("--json", help="print one JSON object (strict JSON, units stated)")] = False,
@@ -205,7 +209,7 @@ def plan_command(
         raise InvalidInput(f"`--seed` must be ≥ 0, got {seed}")
     outputs = motion_outputs(out=out, plot=plot, report=report, animate=animate, animate_frames=animate_frames,
                              more={"--waypoints-out": waypoints_out}, inputs=[scene_file, urdf, limits])
-    scene = _with_robot(load_scene(scene_file), robot, urdf, tip, limits, payload)
+    scene = _with_robot(load_scene(scene_file), robot, urdf, tip, limits, payload, lock)
     if scene.is_arm and scene.robot.assumed_limits:
         warn_assumed_limits(scene.robot)
     timed = [o for o, p in (("--out", out), ("--report", report), ("--animate", animate)) if p is not None]

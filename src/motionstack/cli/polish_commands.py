@@ -32,7 +32,15 @@ from .motion_outputs import (
     write_table,
 )
 from .parsing import DEG, parse_floats
-from .robot_options import LimitsOpt, PayloadOpt, RobotOpt, TipOpt, UrdfOpt, load_robot_options
+from .robot_options import (
+    LimitsOpt,
+    LockOpt,
+    PayloadOpt,
+    RobotOpt,
+    TipOpt,
+    UrdfOpt,
+    load_robot_options,
+)
 
 if TYPE_CHECKING:
     import numpy as np
@@ -162,6 +170,7 @@ def path_command(
     tip: TipOpt = None,
     limits: LimitsOpt = None,
     payload: PayloadOpt = None,
+    lock: LockOpt = None,
     feed: Annotated[float, typer.Option("--feed", help="feed along the path, m/s (mm/s with --mm)")] = 0.05,
     mm: Annotated[bool, typer.Option("--mm", help="lengths in mm (also --out)")] = False,
     deg: Annotated[bool, typer.Option("--deg", help="angles in degrees (also --out)")] = False,
@@ -188,7 +197,7 @@ def path_command(
         raise InvalidInput(f"`{shows[0]}` shows the executed motion: drop `--no-execute`")
     outputs = motion_outputs(out=out, plot=plot, report=report, animate=animate, animate_frames=animate_frames,
                              more={"--points-out": points_out}, inputs=[points, urdf, limits])
-    arm = load_robot_options(robot, urdf, tip, limits, payload=payload)
+    arm = load_robot_options(robot, urdf, tip, limits, payload=payload, lock=lock)
     T_ee_D = _frame("--part-frame", part_frame, mm, deg)
     T_w_C = _frame("--tool-frame", tool_frame, mm, deg)
     header = _read_text_header(points)

@@ -16,6 +16,7 @@ from ..errors import InvalidInput
 from .app import commands as new_commands
 from .robot_options import (
     LimitsOpt,
+    LockOpt,
     PayloadOpt,
     RobotOpt,
     TipOpt,
@@ -53,6 +54,7 @@ def teach(
     tip: TipOpt = None,
     limits: LimitsOpt = None,
     payload: PayloadOpt = None,
+    lock: LockOpt = None,
     deg: Annotated[bool, typer.Option("--deg", help="Revolute joint values in degrees.")] = False,
     mm: Annotated[bool, typer.Option("--mm", help="Prismatic joint values in millimetres.")] = False,
     joints: Annotated[bool, typer.Option("--joints", help="Record the joint values (a JOINTPOS) instead of the pose.")] = False,
@@ -66,7 +68,7 @@ def teach(
     from ..program import JointTarget, PoseTarget
     from ..robot import violations_summary
 
-    r = load_robot_options(robot, urdf, tip, limits, payload=payload)
+    r = load_robot_options(robot, urdf, tip, limits, payload=payload, lock=lock)
     qv = joint_values("--q", q, r, deg=deg, mm=mm)
     if not r.within_limits(qv):
         raise InvalidInput(

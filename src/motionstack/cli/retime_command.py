@@ -37,7 +37,15 @@ from .motion_outputs import (
     write_table,
 )
 from .parsing import parse_floats, per_joint
-from .robot_options import LimitsOpt, PayloadOpt, RobotOpt, TipOpt, UrdfOpt, load_robot_options
+from .robot_options import (
+    LimitsOpt,
+    LockOpt,
+    PayloadOpt,
+    RobotOpt,
+    TipOpt,
+    UrdfOpt,
+    load_robot_options,
+)
 
 if TYPE_CHECKING:
     import numpy as np
@@ -134,6 +142,7 @@ def retime_command(
     tip: TipOpt = None,
     limits_file: LimitsOpt = None,
     payload: PayloadOpt = None,
+    lock: LockOpt = None,
     vmax: Annotated[str | None, typer.Option("--vmax", help="velocity limit(s), rad/s: one or one per joint (default: the robot's)")] = None,
     amax: Annotated[str | None, typer.Option("--amax", help="acceleration limit(s), rad/s²")] = None,
     jmax: Annotated[str | None, typer.Option("--jmax", help="jerk limit(s), rad/s³")] = None,
@@ -157,7 +166,7 @@ def retime_command(
 
     outputs = motion_outputs(out=out, plot=plot, report=report, animate=animate, animate_frames=animate_frames,
                              inputs=[waypoints, urdf, limits_file])
-    robot = load_robot_options(robot_name, urdf, tip, limits_file, payload=payload)
+    robot = load_robot_options(robot_name, urdf, tip, limits_file, payload=payload, lock=lock)
     q, s_knots = _read_waypoints(waypoints)
     if q.shape[1] != robot.dof:
         raise InvalidInput(f"`--waypoints` has {q.shape[1]} columns, {robot.name} has {robot.dof} joints")

@@ -23,6 +23,7 @@ from .app import commands as new_commands
 from .parsing import DEG, parse_floats
 from .robot_options import (
     LimitsOpt,
+    LockOpt,
     PayloadOpt,
     RobotOpt,
     TipOpt,
@@ -62,11 +63,11 @@ def _position(option: str, text: str, mm: bool, deg: bool) -> np.ndarray:
     return np.concatenate([x[:3] * (1e-3 if mm else 1.0), x[3:] * (DEG if deg else 1.0)])
 
 
-def _robot(robot: str | None, urdf, tip, limits, payload: str | None, base: str | None, tool: str | None, mm: bool,
-           deg: bool) -> Robot:
+def _robot(robot: str | None, urdf, tip, limits, payload: str | None, lock: str | None, base: str | None,
+           tool: str | None, mm: bool, deg: bool) -> Robot:
     from ..spatial import position_to_pose
 
-    r = load_robot_options(robot, urdf, tip, limits, payload=payload)
+    r = load_robot_options(robot, urdf, tip, limits, payload=payload, lock=lock)
     if base is not None:
         r = r.with_base(position_to_pose(_position("--base", base, mm, deg)))
     if tool is not None:
@@ -135,6 +136,7 @@ def robots(
     tip: TipOpt = None,
     limits: LimitsOpt = None,
     payload: PayloadOpt = None,
+    lock: LockOpt = None,
     as_json: _JsonOpt = False,
 ) -> None:
     """List the robot models: joints, reach, limits (assumed ones marked), solvers.
@@ -151,8 +153,8 @@ def robots(
     from ..robot import ROBOT_NAMES
 
     if robot is None and urdf is None:
-        if tip is not None or limits is not None or payload is not None:
-            raise InvalidInput("`--tip`, `--limits` and `--payload` need the robot they apply to: `--robot NAME` or "
+        if tip is not None or limits is not None or payload is not None or lock is not None:
+            raise InvalidInput("`--tip`, `--limits`, `--payload` and `--lock` need the robot they apply to: `--robot NAME` or "
                                "`--urdf FILE`")
         with warnings.catch_warnings():     # assumed limits are listed, marked "(assumed)"
             warnings.simplefilter("ignore", LimitWarning)
@@ -160,7 +162,7 @@ def robots(
     else:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", LimitWarning)
-            models = [load_robot_options(robot, urdf, tip, limits, payload=payload)]
+            models = [load_robot_options(robot, urdf, tip, limits, payload=payload, lock=lock)]
     rows = [_model_row(r) for r in models]
     if as_json:
         typer.echo(_dumps(rows))
@@ -195,6 +197,7 @@ def fk(
     tip: TipOpt = None,
     limits: LimitsOpt = None,
     payload: PayloadOpt = None,
+    lock: LockOpt = None,
     deg: _DegOpt = False,
     mm: _MmOpt = False,
     base: _BaseOpt = None,
@@ -206,7 +209,7 @@ def fk(
     The robot: --robot NAME or --urdf FILE [--tip LINK], optionally --limits FILE (see
     `motionstack robots --help`).
     """
-    r = _robot(robot, urdf, tip, limits, payload, base, tool, mm, deg)
+    r = _robot(robot, urdf, tip, limits, payload, lock, base, tool, mm, deg)
     qv = joint_values("--q", q, r, deg=deg, mm=mm)
     T = r.fk(qv)
     inside = bool(r.within_limits(qv))
@@ -237,6 +240,7 @@ def ik(
     tip: TipOpt = None,
     limits: LimitsOpt = None,
     payload: PayloadOpt = None,
+    lock: LockOpt = None,
     deg: _DegOpt = False,
     mm: _MmOpt = False,
     config: Annotated[str | None, typer.Option("--config", help="Configuration flags, e.g. 'S E W' or 'left,down'.")] = None,
@@ -252,7 +256,7 @@ def ik(
     """
     from ..spatial import position_to_pose
 
-    r = _robot(robot, urdf, tip, limits, payload, base, tool, mm, deg)
+    r = _robot(robot, urdf, tip, limits, payload, lock, base, tool, mm, deg)
     T = position_to_pose(_position("--pose", pose, mm, deg))
     rows = []
     units: list[str] = show_joints(r.home, r, deg=deg, mm=mm)[1]

@@ -13,6 +13,9 @@ Options (the same on ``move``, ``fk``, ``ik``, ``robots``, ``teach``; see each c
 ``--tip LINK``
     With ``--urdf``: the flange link. Default: the obvious tool frame (``tool0``,
     ``*_link8``, ``ee_link`` … or the deepest leaf); the error lists the leaves otherwise.
+``--lock NAME=VALUE[,NAME=VALUE…]``
+    With ``--urdf``: the values, rad or m, at which joints off the chain (a gripper, a
+    torso, the other arm) are held; the others are held at 0, clipped into their range.
 ``--payload MASS[,CX,CY,CZ]``
     A payload held at the TCP: its mass, kg, and its centre of mass in the TCP frame, m
     (default the TCP itself; a point mass). Every torque check and the controller
@@ -58,7 +61,7 @@ if TYPE_CHECKING:
 # start-up cost (a command's --help does not wait for them).
 
 __all__ = ["HELP", "LimitsOpt", "RobotOpt", "TipOpt", "UrdfOpt", "joint_values", "load_robot_options",
-           "payload_values", "show_joints", "warn_assumed_limits"]
+           "locked_values", "payload_values", "show_joints", "warn_assumed_limits"]
 
 HELP = "see `motionstack robots --help` and motionstack.cli.robot_options"
 _NAMES = ", ".join(ROBOT_NAMES)
@@ -69,6 +72,9 @@ UrdfOpt = Annotated[Path | None, typer.Option(
     "--urdf", help="A URDF arm instead of --robot.", show_default=False)]
 TipOpt = Annotated[str | None, typer.Option(
     "--tip", help="With --urdf: the flange link (default: the obvious tool frame).", show_default=False)]
+LockOpt = Annotated[str | None, typer.Option(
+    "--lock", help="With --urdf: joints off the chain held at NAME=VALUE[,NAME=VALUE…] (rad or m; default 0).",
+    show_default=False)]
 PayloadOpt = Annotated[str | None, typer.Option(
     "--payload", help="A payload at the TCP: MASS[,CX,CY,CZ] — kg, and its centre of mass in the TCP frame, m.",
     show_default=False)]
@@ -93,8 +99,23 @@ def payload_values(text: str) -> tuple[float, tuple[float, float, float]]:
     return values[0], com
 
 
+def locked_values(text: str) -> dict[str, float]:
+    """``--lock NAME=VALUE[,NAME=VALUE…]`` as a mapping of joint name to value (rad or m)."""
+    out: dict[str, float] = {}
+    for item in (p.strip() for p in text.split(",")):
+        name, eq, value = item.partition("=")
+        try:
+            number = float(value)
+        except ValueError:
+            number = math.nan
+        if not eq or not name.strip() or not math.isfinite(number):
+            raise InvalidInput(f"`--lock` takes NAME=VALUE pairs (rad or m), e.g. finger_joint=0.02, got {item!r}")
+        out[name.strip()] = number
+    return out
+
+
 def load_robot_options(robot: str | None, urdf: Path | None = None, tip: str | None = None,
-                       limits: Path | None = None, *, payload: str | None = None,
+                       limits: Path | None = None, *, payload: str | None = None, lock: str | None = None,
                        default: str | None = None) -> Robot:
     """The robot the options name: ``--robot NAME`` or ``--urdf FILE [--tip LINK]``, then ``--limits FILE``
     and ``--payload MASS[,CX,CY,CZ]``.
@@ -111,6 +132,8 @@ def load_robot_options(robot: str | None, urdf: Path | None = None, tip: str | N
         ``--limits``: a limits file (:func:`motionstack.io.load_limits`).
     payload : str or None
         ``--payload``: ``MASS[,CX,CY,CZ]`` (:func:`payload_values`).
+    lock : str or None
+        ``--lock``: ``NAME=VALUE,…`` for the URDF's joints off the chain (:func:`locked_values`).
     default : str, optional
         The model when neither ``robot`` nor ``urdf`` is given (None: one is required).
 
@@ -137,6 +160,8 @@ def load_robot_options(robot: str | None, urdf: Path | None = None, tip: str | N
         raise InvalidInput("give either `--robot NAME` or `--urdf FILE`, not both")
     if tip is not None and urdf is None:
         raise InvalidInput("`--tip` names the flange link of a URDF: give it with `--urdf FILE`")
+    if lock is not None and urdf is None:
+        raise InvalidInput("`--lock` holds joints of a URDF off the arm's chain: give it with `--urdf FILE`")
     if urdf is not None:
         if not str(urdf):
             raise InvalidInput("`--urdf` is empty — give a URDF file")
@@ -148,7 +173,8 @@ def load_robot_options(robot: str | None, urdf: Path | None = None, tip: str | N
         raise InvalidInput(f"give the robot: `--robot NAME` ({_NAMES}) or `--urdf FILE`")
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", AssumedLimitsWarning)
-        arm = Robot.from_urdf(urdf, tip=tip) if urdf is not None else load_robot(robot if robot is not None else default)
+        arm = (Robot.from_urdf(urdf, tip=tip, locked=None if lock is None else locked_values(lock))
+               if urdf is not None else load_robot(robot if robot is not None else default))
     if limits is not None:
         arm = arm.with_limits(load_limits(limits, arm.dof))
     if payload is not None:

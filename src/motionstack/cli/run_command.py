@@ -29,6 +29,7 @@ from ..program import LANGUAGES  # the lazy facade: the registry alone, no gramm
 from .app import commands as new_commands
 from .robot_options import (
     LimitsOpt,
+    LockOpt,
     PayloadOpt,
     RobotOpt,
     TipOpt,
@@ -144,6 +145,7 @@ def run(
     tip: TipOpt = None,
     limits: LimitsOpt = None,
     payload: PayloadOpt = None,
+    lock: LockOpt = None,
     positions: Annotated[Path | None, typer.Option("--positions", help="positions file (default PROGRAM_positions.yaml beside it)")] = None,
     io: Annotated[Path | None, typer.Option("--io", help="simulated I/O file (inputs not listed read OFF)")] = None,
     scene: Annotated[Path | None, typer.Option("--scene", help="scene file (YAML, as for `motionstack plan`): check every 1 ms sample for collision with its obstacles; the scene's robot must be the run's robot, or the scene names none")] = None,
@@ -197,7 +199,7 @@ def run(
     total = max_samples if max_samples is not None or out is not None else DEFAULT_MAX_SAMPLES
     settings = ExecutionSettings(simulate=not no_sim, gains=gains, max_samples=budget, max_total_samples=total,
                                  dynamics=dynamics, fly_mode=fly)  # type: ignore[arg-type]
-    arm = load_robot_options(robot, urdf, tip, limits, payload=payload, default="puma560")
+    arm = load_robot_options(robot, urdf, tip, limits, payload=payload, lock=lock, default="puma560")
     q_start = parse_start(start, arm, deg=deg, mm=mm)
     run_scene = None
     if scene is not None:

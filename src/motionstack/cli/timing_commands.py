@@ -36,7 +36,15 @@ from .motion_outputs import (
     write_table,
 )
 from .parsing import DEG, parse_floats, per_joint
-from .robot_options import LimitsOpt, PayloadOpt, RobotOpt, TipOpt, UrdfOpt, load_robot_options
+from .robot_options import (
+    LimitsOpt,
+    LockOpt,
+    PayloadOpt,
+    RobotOpt,
+    TipOpt,
+    UrdfOpt,
+    load_robot_options,
+)
 
 if TYPE_CHECKING:
     import numpy as np
@@ -186,10 +194,10 @@ def profile(
 
 
 def _ptp_robot(robot: str | None, urdf: Path | None, tip: str | None, limits: Path | None, payload: str | None,
-               dof: int) -> tuple[Robot | None, JointLimits | None]:
+               lock: str | None, dof: int) -> tuple[Robot | None, JointLimits | None]:
     """The robot (or only a limits file) of ``ptp``; ``(None, None)`` without either."""
     if robot is not None or urdf is not None:
-        arm = load_robot_options(robot, urdf, tip, limits, payload=payload)
+        arm = load_robot_options(robot, urdf, tip, limits, payload=payload, lock=lock)
         if arm.dof != dof:
             raise InvalidInput(f"`--q0` has {dof} value(s), {arm.name} has {arm.dof} joints (give j1,…,j{arm.dof})")
         return arm, arm.limits
@@ -197,6 +205,8 @@ def _ptp_robot(robot: str | None, urdf: Path | None, tip: str | None, limits: Pa
         load_robot_options(robot, urdf, tip, None)  # the one-line error: --tip needs --urdf
     if payload is not None:
         raise InvalidInput("`--payload` is carried by a robot: give it with `--robot NAME` or `--urdf FILE`")
+    if lock is not None:
+        raise InvalidInput("`--lock` holds joints of a URDF off the arm's chain: give it with `--urdf FILE`")
     if limits is not None:
         from ..io import load_limits
 
@@ -227,6 +237,7 @@ def ptp(
     tip: TipOpt = None,
     limits: LimitsOpt = None,
     payload: PayloadOpt = None,
+    lock: LockOpt = None,
     deg: Annotated[bool, typer.Option("--deg", help="revolute positions and limits in degrees (in and out)")] = False,
     mm: Annotated[bool, typer.Option("--mm", help="prismatic positions and limits in mm (in and out)")] = False,
     as_json: Annotated[bool, typer.Option("--json", help="print one JSON object (strict JSON, units stated, joints from 1)")] = False,
@@ -253,7 +264,7 @@ def ptp(
     start = _floats("--q0", q0)
     goal = _floats("--q1", q1, size=start.size)
     dof = start.size
-    arm, base = _ptp_robot(robot, urdf, tip, limits, payload, dof)
+    arm, base = _ptp_robot(robot, urdf, tip, limits, payload, lock, dof)
     types = list(arm.joint_types) if arm is not None else ["revolute"] * dof
     units = joint_units(types, deg=deg, mm=mm)
     shown = _scale(units)
