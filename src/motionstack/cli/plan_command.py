@@ -55,8 +55,8 @@ from .robot_options import (
     RobotOpt,
     TipOpt,
     UrdfOpt,
+    carrying,
     load_robot_options,
-    payload_values,
     warn_assumed_limits,
 )
 
@@ -124,10 +124,7 @@ def _with_robot(scene: Scene, robot: str | None, urdf: Path | None, tip: str | N
         if lock is not None:
             raise InvalidInput("`--lock` holds joints of a URDF off the arm's chain: give it with `--urdf FILE`")
         arm = scene.robot if limits is None else scene.robot.with_limits(load_limits(limits, scene.dof))
-        if payload is not None:
-            mass, com = payload_values(payload)
-            arm = arm.with_payload(mass, com=com)
-        return dataclasses.replace(scene, robot=arm)
+        return dataclasses.replace(scene, robot=carrying(arm, payload))
     arm = load_robot_options(robot, urdf, tip, limits, payload=payload, lock=lock)
     if arm.dof != scene.dof:
         raise InvalidInput(f"{arm.name} has {arm.dof} joints, scene {scene.name!r} plans for {scene.dof} "

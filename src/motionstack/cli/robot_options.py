@@ -61,7 +61,7 @@ if TYPE_CHECKING:
 # start-up cost (a command's --help does not wait for them).
 
 __all__ = ["HELP", "LimitsOpt", "RobotOpt", "TipOpt", "UrdfOpt", "joint_values", "load_robot_options",
-           "locked_values", "payload_values", "show_joints", "warn_assumed_limits"]
+           "carrying", "locked_values", "payload_values", "show_joints", "warn_assumed_limits"]
 
 HELP = "see `motionstack robots --help` and motionstack.cli.robot_options"
 _NAMES = ", ".join(ROBOT_NAMES)
@@ -97,6 +97,14 @@ def payload_values(text: str) -> tuple[float, tuple[float, float, float]]:
         raise InvalidInput(f"`--payload` needs a finite mass ≥ 0 kg and a finite centre, got {text!r}")
     com = (values[1], values[2], values[3]) if len(values) == 4 else (0.0, 0.0, 0.0)
     return values[0], com
+
+
+def carrying(arm: Robot, payload: str | None) -> Robot:
+    """``arm`` with the ``--payload MASS[,CX,CY,CZ]`` it was given (unchanged without one)."""
+    if payload is None:
+        return arm
+    mass, com = payload_values(payload)
+    return arm.with_payload(mass, com=com)
 
 
 def locked_values(text: str) -> dict[str, float]:
@@ -177,9 +185,7 @@ def load_robot_options(robot: str | None, urdf: Path | None = None, tip: str | N
                if urdf is not None else load_robot(robot if robot is not None else default))
     if limits is not None:
         arm = arm.with_limits(load_limits(limits, arm.dof))
-    if payload is not None:
-        mass, com = payload_values(payload)
-        arm = arm.with_payload(mass, com=com)
+    arm = carrying(arm, payload)
     for w in caught:  # the model's own (long) assumed-limits warning is replaced by the line below
         if not issubclass(w.category, AssumedLimitsWarning):
             warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)

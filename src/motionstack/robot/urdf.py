@@ -126,20 +126,6 @@ def _inertial(link: ET.Element) -> tuple[float, np.ndarray, np.ndarray] | None:
     return m, T[:3, 3], R @ I_local @ R.T
 
 
-def _merge(bodies: list[tuple[float, np.ndarray, np.ndarray]]) -> LinkInertia | None:
-    """Combine (mass, com, inertia-about-com) triples given in one frame."""
-    bodies = [b for b in bodies if b[0] > 0 or np.any(b[2])]
-    if not bodies:
-        return None
-    M = sum(b[0] for b in bodies)
-    com = sum(b[0] * b[1] for b in bodies) / M if M > 0 else bodies[0][1]
-    Itot = np.zeros((3, 3))
-    for m, c, Ic in bodies:
-        d = c - com
-        Itot += Ic + m * (float(d @ d) * np.eye(3) - np.outer(d, d))
-    return LinkInertia(mass=M, com=com, inertia=(Itot + Itot.T) / 2)
-
-
 #: Link names taken as the tool flange when ``tip`` is omitted, in order of preference
 #: (ROS-Industrial ``tool0`` and ``flange``, Franka ``*_link8``, older ``ee_link``); a
 #: pattern that matches several links is skipped. ``fnmatch`` patterns.
@@ -301,7 +287,7 @@ def read_urdf(path: str | os.PathLike[str], *, tip: str | None = None,
     n = len(moving)
     between = np.empty((n + 1, 4, 4))
     link_frames = np.empty((n, 4, 4))
-    bodies: list[list[tuple[float, np.ndarray, np.ndarray]]] = [[] for _ in range(n)]
+    inertias_of: list[LinkInertia | None] = [None] * n   # the composite body of each chain link
     acc = np.eye(4)            # from the current body's link frame to the next joint's parent link
     k = -1                     # index of the moving body we are on (−1: the fixed base)
     carried: dict[str, tuple[int, np.ndarray]] = {roots[0]: (-1, np.eye(4))}   # link -> (body, pose on it)
@@ -323,12 +309,11 @@ def read_urdf(path: str | os.PathLike[str], *, tip: str | None = None,
                                       has_mass=lambda ln: (_inertial(links[ln]) or (0.0,))[0] > 0.0)
     for body, link, T in [(*carried[j["child"]][:1], j["child"], carried[j["child"]][1]) for j in path_joints] + off_chain:
         inert = _inertial(links[link]) if body >= 0 else None
-        if inert is not None:
-            m, c, Ic = inert
-            R, t = T[:3, :3], T[:3, 3]
-            bodies[body].append((m, R @ c + t, R @ Ic @ R.T))
+        if inert is not None and (inert[0] > 0 or np.any(inert[2])):
+            part = LinkInertia(mass=inert[0], com=inert[1], inertia=inert[2]).moved(T)
+            inertias_of[body] = part if inertias_of[body] is None else inertias_of[body].combined(part)
     # Inertias were collected in the moving body's link frame (acc is relative to it).
-    inertias = tuple(_merge(b) for b in bodies)
+    inertias = tuple(inertias_of)
     has_mass = any(li is not None and li.mass > 0 for li in inertias)
     lims = np.array([j["limits"] for j in moving])
     vel = lims[:, 2] if np.all(lims[:, 2] > 0) else None

@@ -20,7 +20,7 @@ from ..validation import FloatArray
 from .display_units import joint_display
 from .event_overlay import draw_event_marks, event_marks
 from .figure_output import pyplot, save_figure
-from .joint_panels import draw_joint_panel, joint_colors, limit_bounds, place_legend
+from .joint_panels import draw_joint_panel, finish_figure, joint_colors, limit_bounds
 from .path3d import draw_path_3d, tcp_speed_and_acceleration
 
 __all__ = ["cartesian_move_figure", "plot_cartesian_move"]
@@ -130,14 +130,8 @@ def cartesian_move_figure(
             from matplotlib.lines import Line2D
 
             handles.append(Line2D([], [], color="tab:red", ls="--", lw=0.9, label="TCP limit"))
-    if joint_limits is not None:
-        from matplotlib.lines import Line2D
-
-        handles.append(Line2D([], [], color="0.3", ls="--", lw=0.9, label="joint limit (joint's colour)"))
-    place_legend(fig, handles + extra)
-    if title:
-        fig.suptitle(title)
-    return fig
+    return finish_figure(fig, handles + extra,
+                         limit_label=None if joint_limits is None else "joint limit (joint's colour)", title=title)
 
 
 def plot_cartesian_move(

@@ -18,7 +18,7 @@ import numpy as np
 from ..errors import InvalidInput
 from .display_units import joint_display
 from .figure_output import pyplot, save_figure
-from .joint_panels import draw_joint_panel, joint_colors, limit_bounds, place_legend
+from .joint_panels import draw_joint_panel, finish_figure, joint_colors, limit_bounds
 
 __all__ = ["interpolation_figure", "plot_interpolation"]
 
@@ -90,13 +90,8 @@ def interpolation_figure(
     from matplotlib.lines import Line2D
 
     handles = [*curves, Line2D([], [], color="0.3", marker="o", mfc="none", ls="none", label="requested point")]
-    if limits is not None:
-        handles.append(Line2D([], [], color="0.3", ls="--", lw=0.9, label="limit (joint's colour)"))
     axes[-1].set_xlabel("time [s]")
-    place_legend(fig, handles)
-    if title:
-        fig.suptitle(title)
-    return fig
+    return finish_figure(fig, handles, limit_label=None if limits is None else "limit (joint's colour)", title=title)
 
 
 def plot_interpolation(

@@ -23,7 +23,8 @@ from ..errors import InvalidInput
 from ..validation import FloatArray
 from .display_units import JointDisplay
 
-__all__ = ["JOINT_LIMIT_PREFIX", "draw_joint_panel", "joint_colors", "limit_bounds", "place_legend"]
+__all__ = ["JOINT_LIMIT_PREFIX", "draw_joint_panel", "finish_figure", "joint_colors", "limit_bounds",
+           "place_legend"]
 
 JOINT_LIMIT_PREFIX = "_limit "
 _QUANTITY_FIELDS = {
@@ -156,3 +157,17 @@ def place_legend(fig: Any, handles: Sequence[Any], *, title: str | None = None) 
     """One legend for the figure, outside every axes (right side, constrained layout)."""
     labels = [h.get_label() for h in handles]
     return fig.legend(handles, labels, loc="outside right upper", fontsize="small", title=title)
+
+
+def finish_figure(fig: Any, handles: Sequence[Any], *, limit_label: str | None = None, title: str = "") -> Any:
+    """The figure's one legend — with a dashed ``limit_label`` entry for the limit lines when
+    there are any (drawn in each joint's colour) — and its title; returns ``fig``."""
+    handles = list(handles)
+    if limit_label is not None:
+        from matplotlib.lines import Line2D
+
+        handles.append(Line2D([], [], color="0.3", ls="--", lw=0.9, label=limit_label))
+    place_legend(fig, handles)
+    if title:
+        fig.suptitle(title)
+    return fig

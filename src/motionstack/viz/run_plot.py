@@ -16,7 +16,7 @@ import numpy as np
 from .display_units import JointDisplay, joint_display, unit_label
 from .event_overlay import draw_event_marks, event_marks
 from .figure_output import pyplot, save_figure
-from .joint_panels import draw_joint_panel, joint_colors, limit_bounds, place_legend
+from .joint_panels import draw_joint_panel, finish_figure, joint_colors, limit_bounds
 
 __all__ = ["plot_run", "run_figure"]
 
@@ -85,14 +85,8 @@ def run_figure(
     extra = draw_event_marks(axes, marks)
     axes[-1].set_xlabel("time [s]")
     handles = list(curves)
-    if limits is not None:
-        from matplotlib.lines import Line2D
-
-        handles.append(Line2D([], [], color="0.3", ls="--", lw=0.9, label="limit (joint's colour)"))
-    place_legend(fig, handles + extra)
-    if title:
-        fig.suptitle(title)
-    return fig
+    return finish_figure(fig, handles + extra, limit_label=None if limits is None else "limit (joint's colour)",
+                         title=title)
 
 
 def plot_run(
